@@ -1,0 +1,10 @@
+# RAVON_SANITIZE=address gives ASan+UBSan, RAVON_SANITIZE=thread gives TSan; applied to every target.
+if(RAVON_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(RAVON_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT RAVON_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "RAVON_SANITIZE must be empty, 'address' or 'thread', not '${RAVON_SANITIZE}'")
+endif()

@@ -1,0 +1,41 @@
+# Common compile settings for every ravon target: warnings (as errors unless RAVON_WERROR=OFF).
+function(ravon_target_defaults target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+    -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+    -Wformat=2 -Wimplicit-fallthrough)
+  if(RAVON_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# A library of one layer: ravon_add_library(NAME hal SOURCES ... [INTERFACE]) creates ravon_hal and ravon::hal,
+# with <folder>/include as its public include directory.
+function(ravon_add_library)
+  cmake_parse_arguments(ARG "INTERFACE" "NAME;FOLDER" "SOURCES" ${ARGN})
+  if(NOT ARG_FOLDER)
+    set(ARG_FOLDER ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+  set(target ravon_${ARG_NAME})
+  if(ARG_INTERFACE)
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${ARG_FOLDER}/include)
+  else()
+    add_library(${target} STATIC ${ARG_SOURCES})
+    target_include_directories(${target} PUBLIC ${ARG_FOLDER}/include)
+    ravon_target_defaults(${target})
+  endif()
+  add_library(ravon::${ARG_NAME} ALIAS ${target})
+  set_property(GLOBAL APPEND PROPERTY RAVON_LIBRARIES ${target})
+endfunction()
+
+# A GoogleTest binary registered with ctest: ravon_add_test(NAME SOURCES ... LINKS ... [LABELS ...]).
+function(ravon_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINKS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  ravon_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LINKS} GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE RAVON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}"
+                       ENVIRONMENT "RAVON_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+endfunction()

@@ -1,0 +1,1 @@
+# ravon::aravis: see issue; filled in by its driver.

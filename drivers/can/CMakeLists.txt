@@ -1,0 +1,1 @@
+# ravon::can: see issue; filled in by its driver.

@@ -1,0 +1,1 @@
+# ravon::usb: see issue; filled in by its driver.

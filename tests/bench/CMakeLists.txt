@@ -1,0 +1,11 @@
+# Google Benchmark programs: built with the project, run by hand (speed is measured, not asserted in ctest).
+# Add one line per program: ravon_add_benchmark(NAME SOURCES a_bench.cpp LINKS ravon::vo)
+find_package(benchmark REQUIRED)
+
+function(ravon_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINKS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  ravon_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${ARG_LINKS})
+  target_compile_definitions(${name} PRIVATE RAVON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()

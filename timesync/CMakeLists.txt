@@ -1,0 +1,1 @@
+# ravon::timesync: device clocks onto system time, odometry history, pairing, chrony health.
