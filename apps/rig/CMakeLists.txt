@@ -1,0 +1,6 @@
+# ravon::rig: the rig configuration (one YAML file describing cameras, CAN, wheels, time and VO settings).
+add_library(ravon_rig STATIC src/yaml_section.cpp)
+add_library(ravon::rig ALIAS ravon_rig)
+target_include_directories(ravon_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ravon_rig PUBLIC yaml-cpp ravon::hal)
+ravon_target_defaults(ravon_rig)

@@ -1,0 +1,90 @@
+#pragma once
+// Strict reading of a YAML configuration: every key is either consumed or reported as unknown, and every
+// error names the file, the line and the key path ("rig.yaml:12:5: cameras.left.rate: expected a number").
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace ravon::rig {
+
+template <typename T>
+std::string expected_type() {
+  if constexpr (std::is_same_v<T, bool>) {
+    return "true or false";
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    return std::is_integral_v<T> ? "a whole number" : "a number";
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return "a string";
+  } else {
+    return "a list of " + expected_type<typename T::value_type>();
+  }
+}
+
+class YamlErrors {
+ public:
+  explicit YamlErrors(std::string file) : file_(std::move(file)) {}
+  void add(const YAML::Mark& mark, const std::string& path, const std::string& what);
+  bool empty() const { return messages_.empty(); }
+  const std::vector<std::string>& messages() const { return messages_; }
+  std::string joined() const;
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  std::vector<std::string> messages_;
+};
+
+class YamlSection {
+ public:
+  YamlSection(YAML::Node node, std::string path, std::shared_ptr<YamlErrors> errors);
+
+  bool has(const std::string& key) const;
+  const std::string& path() const { return path_; }
+  YAML::Mark mark() const { return node_.Mark(); }
+
+  template <typename T>
+  void required(const std::string& key, T& value) {
+    read(key, value, true);
+  }
+  template <typename T>
+  void optional(const std::string& key, T& value) {
+    read(key, value, false);
+  }
+  // A nested map; an absent optional section reads as empty (all defaults).
+  YamlSection section(const std::string& key, bool required = false);
+  // Each element of a sequence that must be maps.
+  std::vector<YamlSection> sequence(const std::string& key, bool required = false);
+  void error(const std::string& key, const std::string& what);
+  // Reports every key of this map that nobody read.
+  void finish();
+
+ private:
+  template <typename T>
+  void read(const std::string& key, T& value, bool required);
+  std::string child_path(const std::string& key) const;
+  YAML::Node child(const std::string& key, bool required);
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<YamlErrors> errors_;
+  std::set<std::string> consumed_;
+};
+
+template <typename T>
+void YamlSection::read(const std::string& key, T& value, bool required) {
+  YAML::Node node = child(key, required);
+  if (!node) return;
+  try {
+    value = node.as<T>();
+  } catch (const YAML::Exception&) {
+    errors_->add(node.Mark(), child_path(key),
+                 "expected " + expected_type<T>() + ", got '" + YAML::Dump(node) + "'");
+  }
+}
+
+}  // namespace ravon::rig
