@@ -75,5 +75,19 @@ TEST(YamlSection, ScalarWhereAMapBelongsIsAnError) {
   EXPECT_THAT(p.errors->messages()[0], HasSubstr("time: expected a map of keys"));
 }
 
+TEST(ParseYaml, SyntaxErrorNamesFileAndLine) {
+  auto parsed = parse_yaml("a: 1\nb: [1, 2\n", "bad.yaml");
+  ASSERT_FALSE(parsed);
+  EXPECT_EQ(parsed.error().code, hal::ErrorCode::kConfig);
+  EXPECT_THAT(parsed.error().message, HasSubstr("bad.yaml:3:"));
+}
+
+TEST(ParseYaml, MissingFileIsAnIoError) {
+  auto loaded = load_yaml_file("/nonexistent/rig.yaml");
+  ASSERT_FALSE(loaded);
+  EXPECT_EQ(loaded.error().code, hal::ErrorCode::kIo);
+  EXPECT_THAT(loaded.error().message, HasSubstr("/nonexistent/rig.yaml"));
+}
+
 }  // namespace
 }  // namespace ravon::rig

@@ -1,6 +1,26 @@
 #include "rig/yaml_section.hpp"
 
+#include <fstream>
+#include <sstream>
+
 namespace ravon::rig {
+
+hal::Result<YAML::Node> parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return hal::make_error(hal::ErrorCode::kConfig, file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                                        std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+hal::Result<YAML::Node> load_yaml_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot open for reading");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_yaml(text.str(), file.string());
+}
 
 void YamlErrors::add(const YAML::Mark& mark, const std::string& path, const std::string& what) {
   std::string where = file_;

@@ -3,12 +3,15 @@
 // error names the file, the line and the key path ("rig.yaml:12:5: cameras.left.rate: expected a number").
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include "hal/result.hpp"
 
 namespace ravon::rig {
 
@@ -24,6 +27,10 @@ std::string expected_type() {
     return "a list of " + expected_type<typename T::value_type>();
   }
 }
+
+// Parses YAML text; a syntax error comes back as kConfig naming file, line and column.
+hal::Result<YAML::Node> parse_yaml(const std::string& text, const std::string& file);
+hal::Result<YAML::Node> load_yaml_file(const std::filesystem::path& file);
 
 class YamlErrors {
  public:

@@ -1,0 +1,33 @@
+# Fuzz targets: each is one LLVMFuzzerTestOneInput over a parser. Two ways to build them:
+#  - every preset links them with replay_main.cpp and ctest feeds them the seed corpus and the crash
+#    regressions (tests/fuzz/corpus/<name>/), so a fixed crash stays fixed under gcc, ASan and TSan alike;
+#  - the fuzz preset (clang, RAVON_FUZZ=ON) links libFuzzer and ctest runs each for RAVON_FUZZ_SECONDS.
+set(RAVON_FUZZ_SECONDS 30 CACHE STRING "How long ctest fuzzes each target in the fuzz preset")
+
+function(ravon_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINKS" ${ARGN})
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(RAVON_FUZZ)
+    add_executable(fuzz_${name} ${ARG_SOURCES})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+    file(MAKE_DIRECTORY ${work})
+    add_test(NAME fuzz.${name}
+             COMMAND fuzz_${name} -max_total_time=${RAVON_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                     -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${name}- ${work} ${corpus})
+    set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
+    add_dependencies(ravon_fuzzers fuzz_${name})
+  else()
+    add_executable(fuzz_${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
+    add_test(NAME fuzz_replay.${name} COMMAND fuzz_${name} ${corpus})
+    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS "fuzz_replay;threaded")
+  endif()
+  ravon_target_defaults(fuzz_${name})
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_LINKS})
+endfunction()
+
+if(RAVON_FUZZ)
+  add_custom_target(ravon_fuzzers)
+endif()
+
+ravon_add_fuzzer(rig_yaml SOURCES rig_yaml_fuzz.cpp LINKS ravon::rig)

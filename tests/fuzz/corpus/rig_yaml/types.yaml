@@ -1,0 +1,2 @@
+cameras: {serial: [1, {a: b}]}
+wheels: 5
