@@ -8,3 +8,13 @@ elseif(RAVON_SANITIZE STREQUAL "thread")
 elseif(NOT RAVON_SANITIZE STREQUAL "")
   message(FATAL_ERROR "RAVON_SANITIZE must be empty, 'address' or 'thread', not '${RAVON_SANITIZE}'")
 endif()
+
+# The fuzz preset: clang's libFuzzer instrumentation with ASan+UBSan on all code; fuzz targets add -fsanitize=fuzzer.
+option(RAVON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(RAVON_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RAVON_FUZZ=ON needs clang (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

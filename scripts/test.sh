@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/install-deps.sh
 start=$(date +%s)
-for preset in ${RAVON_PRESETS:-default asan tsan}; do
+for preset in ${RAVON_PRESETS:-default asan tsan fuzz}; do
   echo "=== preset $preset: configure, build, test"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"

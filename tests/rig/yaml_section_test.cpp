@@ -75,6 +75,15 @@ TEST(YamlSection, ScalarWhereAMapBelongsIsAnError) {
   EXPECT_THAT(p.errors->messages()[0], HasSubstr("time: expected a map of keys"));
 }
 
+TEST(YamlSection, NonScalarKeyIsReportedNotThrown) {  // found by fuzz_rig_yaml
+  Parsed p("a: 1\n[x]: 2\n");
+  int a = 0;
+  p.top.required("a", a);
+  p.top.finish();
+  ASSERT_EQ(p.errors->messages().size(), 1u);
+  EXPECT_THAT(p.errors->messages()[0], HasSubstr("rig.yaml:2:1: (top): keys must be plain names"));
+}
+
 TEST(ParseYaml, SyntaxErrorNamesFileAndLine) {
   auto parsed = parse_yaml("a: 1\nb: [1, 2\n", "bad.yaml");
   ASSERT_FALSE(parsed);

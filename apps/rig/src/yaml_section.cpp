@@ -85,7 +85,11 @@ std::vector<YamlSection> YamlSection::sequence(const std::string& key, bool requ
 void YamlSection::finish() {
   if (!node_.IsMap()) return;
   for (const auto& entry : node_) {
-    const auto key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      errors_->add(entry.first.Mark(), path_.empty() ? "(top)" : path_, "keys must be plain names");
+      continue;
+    }
+    const auto& key = entry.first.Scalar();
     if (!consumed_.contains(key)) errors_->add(entry.first.Mark(), child_path(key), "unknown key");
   }
 }
