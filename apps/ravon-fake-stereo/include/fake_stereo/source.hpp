@@ -1,0 +1,20 @@
+#pragma once
+// Where the fake cameras' images come from: any hal::StereoCamera, read into a FrameLibrary.
+#include <string>
+
+#include "fake_stereo/frame_library.hpp"
+#include "fake_stereo/synthetic_stereo_source.hpp"
+
+namespace ravon::fake_stereo {
+
+struct SourceOptions {
+  std::string kind = "synthetic";  // synthetic, dataset, recording
+  std::string path;                // dataset or recording folder
+  std::size_t first_frame = 0;
+  std::size_t max_frames = 200;
+  SyntheticOptions synthetic;
+};
+
+hal::Result<FrameLibrary> load_library(const SourceOptions& options);
+
+}  // namespace ravon::fake_stereo

@@ -1,0 +1,107 @@
+// ravon-fake-stereo: the bench's camera pair. Two GigE Vision cameras (Aravis's fake GigE camera), one
+// per address, sending the images of a dataset folder (KITTI or ASL layout), a ravon recording, or
+// synthetic pairs, stamped with the source's own times.
+//
+// Loopback (the bench and the tests): each camera needs an address of its own on an interface. By default
+// the left one is 127.0.0.1 and the right one 127.0.0.2; the program adds 127.0.0.2 to lo when it runs as
+// root (`ip addr add 127.0.0.2/8 dev lo`), or says what to run. A driver receiving on loopback must disable
+// the packet socket and set the socket buffer to auto (ravon::aravis::TransportConfig::loopback()).
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "fake_stereo/fake_camera.hpp"
+#include "fake_stereo/loopback_address.hpp"
+#include "fake_stereo/source.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void request_stop(int) {
+  g_stop = true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ravon::fake_stereo;
+  CLI::App app{
+      "Serve a stereo pair of fake GigE Vision cameras (Aravis) from a dataset, a recording or "
+      "synthetic images, with the source's own time stamps."};
+  SourceOptions source;
+  FakeCameraOptions left{"127.0.0.1", "RAVON-L", false, 0, 0};
+  FakeCameraOptions right{"127.0.0.2", "RAVON-R", true, 0, 0};
+  double rate_hz = 0;
+  double lost_per_thousand = 0;
+  std::string cameras = "both";
+  double duration_s = 0;
+  app.add_option("--source", source.kind, "Image source: synthetic, dataset (KITTI or ASL folder), recording")
+      ->check(CLI::IsMember({"synthetic", "dataset", "recording"}));
+  app.add_option("--path", source.path, "Folder of the dataset or recording");
+  app.add_option("--first-frame", source.first_frame, "First source pair to serve (start)");
+  app.add_option("--max-frames", source.max_frames, "Pairs to serve from the first on (stop); they repeat");
+  app.add_option("--synthetic-width", source.synthetic.width, "Synthetic image width");
+  app.add_option("--synthetic-height", source.synthetic.height, "Synthetic image height");
+  app.add_option("--synthetic-frames", source.synthetic.frames, "Synthetic pairs");
+  app.add_option("--fps", rate_hz, "Frame rate; 0 serves at the source's own rate")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--loss", lost_per_thousand, "GVSP packets lost on purpose, per thousand")
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--left-serial", left.serial, "Serial number of the left camera");
+  app.add_option("--right-serial", right.serial, "Serial number of the right camera");
+  app.add_option("--left-address", left.address, "IPv4 address the left camera listens on");
+  app.add_option("--right-address", right.address, "IPv4 address the right camera listens on");
+  app.add_option("--cameras", cameras,
+                 "Serve both cameras, or only the left or the right one (for restart tests)")
+      ->check(CLI::IsMember({"both", "left", "right"}));
+  app.add_option("--duration", duration_s, "Seconds to serve; 0 serves until SIGINT or SIGTERM");
+  CLI11_PARSE(app, argc, argv);
+
+  source.synthetic.rate_hz = rate_hz > 0 ? rate_hz : source.synthetic.rate_hz;
+  auto library = load_library(source);
+  if (!library) {
+    spdlog::error("{}", library.error().message);
+    return 1;
+  }
+  std::vector<FakeCameraOptions> wanted;
+  if (cameras != "right") wanted.push_back(left);
+  if (cameras != "left") wanted.push_back(right);
+  std::vector<std::unique_ptr<FakeCamera>> served;
+  for (FakeCameraOptions& options : wanted) {
+    options.rate_hz = rate_hz;
+    options.lost_per_thousand = lost_per_thousand;
+    if (auto status = ensure_local_address(options.address); !status) {
+      spdlog::error("{} camera: {}", options.right ? "right" : "left", status.error().message);
+      return 1;
+    }
+    auto camera = FakeCamera::start(*library, options);
+    if (!camera) {
+      spdlog::error("{}", camera.error().message);
+      return 1;
+    }
+    served.push_back(std::move(*camera));
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  for (const auto& camera : served) {
+    std::printf("serving %s camera %s on %s: %zu frames of %dx%d Mono8, loss %.1f per 1000\n",
+                camera->options().right ? "right" : "left", camera->options().serial.c_str(),
+                camera->options().address.c_str(), library->frames().size(), library->width(),
+                library->height(), lost_per_thousand);
+  }
+  std::printf("ready\n");
+  std::fflush(stdout);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+  while (!g_stop && (duration_s <= 0 || std::chrono::steady_clock::now() < until)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  served.clear();
+  return 0;
+}
