@@ -4,3 +4,19 @@ ravon_add_test(can_kinematics_tests SOURCES wheel_odometry_test.cpp LINKS ravon:
 ravon_add_test(can_slcan_protocol_tests SOURCES slcan_protocol_test.cpp LINKS ravon::can)
 ravon_add_test(can_slcan_pty_tests SOURCES slcan_bus_test.cpp LINKS ravon::can LABELS threaded)
 ravon_add_test(can_mock_tests SOURCES scripted_can_bus_test.cpp LINKS ravon::mocks_can LABELS threaded)
+
+# SocketCAN against the real kernel stack. The host's kernel has no AF_CAN, so run-vm-test.sh boots a
+# small VM (Debian's kernel, BusyBox, vcan) and runs this static test binary inside it.
+if(RAVON_SANITIZE STREQUAL "")
+  add_executable(can_socketcan_vm_tests vm/socketcan_vm_test.cpp)
+  ravon_target_defaults(can_socketcan_vm_tests)
+  target_link_libraries(can_socketcan_vm_tests PRIVATE ravon::can GTest::gtest_main)
+  target_link_options(can_socketcan_vm_tests PRIVATE -static)
+  add_test(NAME can_socketcan_vm
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vm/run-vm-test.sh $<TARGET_FILE:can_socketcan_vm_tests>
+                   ${CMAKE_BINARY_DIR}/can-vm --gtest_color=no)
+else()
+  add_test(NAME can_socketcan_vm
+           COMMAND bash -c "echo 'SKIPPED: the SocketCAN VM test needs a static binary, which the ${RAVON_SANITIZE} sanitizer cannot link; it runs in the default preset'; exit 77")
+endif()
+set_tests_properties(can_socketcan_vm PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 300)
