@@ -1,0 +1,21 @@
+#pragma once
+// Rotations as ROS 2 carries them (geometry_msgs/Quaternion: x, y, z, w) and as hal holds them.
+#include <array>
+
+namespace ravon::drivers::dds {
+
+struct Quaternion {
+  double x = 0;
+  double y = 0;
+  double z = 0;
+  double w = 1;
+};
+
+Quaternion quaternion_from_yaw(double yaw);
+double yaw_from_quaternion(const Quaternion& q);
+// `rotation` is row-major 3x3 and orthonormal.
+Quaternion quaternion_from_rotation(const std::array<double, 9>& rotation);
+// `q` need not be normalised; it is normalised first.
+std::array<double, 9> rotation_from_quaternion(const Quaternion& q);
+
+}  // namespace ravon::drivers::dds
