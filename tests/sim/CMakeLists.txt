@@ -1,0 +1,14 @@
+ravon_add_test(sim_tests
+  SOURCES
+    sim_test_config.cpp
+    renderer_test.cpp
+    world_images_test.cpp
+    disturber_test.cpp
+    clock_test.cpp
+    wheels_test.cpp
+  LINKS ravon::mocks_sim opencv_imgproc opencv_calib3d)
+# The renderer tests use the library's private headers.
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/mocks/sim)
+
+ravon_add_test(sim_camera_tests SOURCES sim_test_config.cpp stereo_camera_test.cpp LINKS ravon::mocks_sim
+               LABELS threaded)
