@@ -26,22 +26,6 @@ void main() {
 }
 )";
 
-// Terrain: a fine texture modulated by the same texture at an incommensurate coarse scale, so that the
-// pattern never repeats within a drive.
-constexpr const char* kTerrainFragmentShader = R"(#version 330 core
-in vec2 v_texcoord;
-in float v_shade;
-uniform sampler2D surface;
-layout(location = 0) out float grey;
-layout(location = 1) out uint object_id;
-void main() {
-  float fine = texture(surface, v_texcoord).r;
-  float coarse = texture(surface, v_texcoord * 0.1373 + vec2(0.311, 0.587)).r;
-  grey = clamp(fine * (0.45 + 0.9 * coarse) * v_shade, 0.0, 1.0);
-  object_id = 0u;
-}
-)";
-
 constexpr const char* kObjectFragmentShader = R"(#version 330 core
 in vec2 v_texcoord;
 in float v_shade;
@@ -171,8 +155,8 @@ void set_matrix(GLint location, const Eigen::Matrix4d& matrix) {
 }  // namespace
 
 struct Renderer::Gl {
-  GLuint terrain_program = 0, object_program = 0;
-  GLint terrain_matrix = -1, object_matrix = -1, object_id = -1;
+  GLuint object_program = 0;
+  GLint object_matrix = -1, object_id = -1;
   GLuint terrain_texture = 0, atlas = 0;
   MeshBuffers terrain, scenery;
   std::vector<MeshBuffers> moving;
@@ -192,13 +176,9 @@ hal::Result<std::unique_ptr<Renderer>> Renderer::create(const SceneMeshes& scene
   if (!current.ok()) return tl::unexpected(gl_error("eglMakeCurrent failed"));
   Gl& gl = *renderer->gl_;
 
-  auto terrain_program = link(kTerrainFragmentShader);
-  if (!terrain_program) return tl::unexpected(terrain_program.error());
-  gl.terrain_program = *terrain_program;
   auto object_program = link(kObjectFragmentShader);
   if (!object_program) return tl::unexpected(object_program.error());
   gl.object_program = *object_program;
-  gl.terrain_matrix = glGetUniformLocation(gl.terrain_program, "clip_from_model");
   gl.object_matrix = glGetUniformLocation(gl.object_program, "clip_from_model");
   gl.object_id = glGetUniformLocation(gl.object_program, "id");
 
@@ -248,7 +228,6 @@ Renderer::~Renderer() {
   glDeleteRenderbuffers(3, gl.renderbuffers.data());
   const std::array<GLuint, 2> textures{gl.terrain_texture, gl.atlas};
   glDeleteTextures(2, textures.data());
-  glDeleteProgram(gl.terrain_program);
   glDeleteProgram(gl.object_program);
 }
 
@@ -271,25 +250,25 @@ hal::Status Renderer::render(const PinholeView& view, std::span<const Eigen::Iso
   glClearBufferfv(GL_DEPTH, 0, &farthest);
 
   const Eigen::Matrix4d clip_from_world = clip_from_camera(view) * view.camera_from_world.matrix();
+  // Roughly front to back (disturbers, scenery, then the ground), so the early depth test skips hidden
+  // ground.
   glActiveTexture(GL_TEXTURE0);
-  glUseProgram(gl.terrain_program);
-  set_matrix(gl.terrain_matrix, clip_from_world);
-  glBindTexture(GL_TEXTURE_2D, gl.terrain_texture);
-  glBindVertexArray(gl.terrain.vao);
-  glDrawElements(GL_TRIANGLES, gl.terrain.index_count, GL_UNSIGNED_INT, nullptr);
-
   glUseProgram(gl.object_program);
   glBindTexture(GL_TEXTURE_2D, gl.atlas);
-  set_matrix(gl.object_matrix, clip_from_world);
-  glUniform1ui(gl.object_id, 0);
-  glBindVertexArray(gl.scenery.vao);
-  glDrawElements(GL_TRIANGLES, gl.scenery.index_count, GL_UNSIGNED_INT, nullptr);
   for (std::size_t i = 0; i < gl.moving.size(); ++i) {
     set_matrix(gl.object_matrix, clip_from_world * world_from_moving[i].matrix());
     glUniform1ui(gl.object_id, gl.moving_ids[i]);
     glBindVertexArray(gl.moving[i].vao);
     glDrawElements(GL_TRIANGLES, gl.moving[i].index_count, GL_UNSIGNED_INT, nullptr);
   }
+  set_matrix(gl.object_matrix, clip_from_world);
+  glUniform1ui(gl.object_id, 0);
+  glBindVertexArray(gl.scenery.vao);
+  glDrawElements(GL_TRIANGLES, gl.scenery.index_count, GL_UNSIGNED_INT, nullptr);
+
+  glBindTexture(GL_TEXTURE_2D, gl.terrain_texture);
+  glBindVertexArray(gl.terrain.vao);
+  glDrawElements(GL_TRIANGLES, gl.terrain.index_count, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 
   if (targets.grey != nullptr) {

@@ -25,7 +25,7 @@ struct MovingMesh {
 };
 
 struct SceneMeshes {
-  Mesh terrain;  // world frame; texture coordinates index the terrain texture (repeating)
+  Mesh terrain;  // world frame, id 0; texture coordinates index the terrain texture (repeating)
   Mesh scenery;  // world frame; texture coordinates index the atlas
   std::vector<MovingMesh> moving;
   Texture terrain_texture;

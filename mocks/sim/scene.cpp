@@ -1,6 +1,7 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -14,6 +15,8 @@ namespace {
 
 constexpr double kTerrainTextureMetres = 16.0;  // one repeat of the terrain texture (before modulation)
 constexpr double kPathClearanceM = 2.8;         // free corridor half-width around the vehicle path
+constexpr double kFineTerrainMarginM = 25.0;    // the fine terrain grid reaches this far beyond the drive
+constexpr double kCoarseTerrainDropM = 0.08;    // the coarse grid sits this much lower, under the fine one
 
 struct Area {
   double x0, y0, x1, y1;
@@ -33,7 +36,34 @@ double distance_to_path(const std::vector<Eigen::Vector2d>& path, const Eigen::V
   return std::sqrt(best);
 }
 
-Mesh make_terrain(const Terrain& terrain, const Area& area, double cell) {
+// Slow brightness variation of the ground (patches of soil, gravel, shade) on 4..30 m scales, baked into the
+// vertices; with it the repeating terrain texture never repeats exactly.
+class GroundTone {
+ public:
+  explicit GroundTone(Rng& rng) {
+    for (Wave& wave : waves_) {
+      const double direction = rng.uniform(0, 2 * std::numbers::pi);
+      const double k = 2 * std::numbers::pi / rng.uniform(4.0, 30.0);
+      wave = {k * std::cos(direction), k * std::sin(direction), rng.uniform(0, 2 * std::numbers::pi)};
+    }
+  }
+  float at(double x, double y) const {
+    double sum = 0;
+    for (const Wave& wave : waves_) sum += std::sin(wave.kx * x + wave.ky * y + wave.phase);
+    return static_cast<float>(1.0 + 0.35 * sum / static_cast<double>(waves_.size()) * 2.0);
+  }
+
+ private:
+  struct Wave {
+    double kx, ky, phase;
+  };
+  std::array<Wave, 5> waves_{};
+};
+
+// A grid of the height field over `area`, leaving out the cells that lie wholly inside `hole`; `lowered`
+// sinks it (so that a finer grid over the hole wins the depth test where the two overlap).
+Mesh make_terrain(const Terrain& terrain, const GroundTone& tone, const Area& area, double cell,
+                  const Area& hole, double lowered) {
   Mesh mesh;
   const int nx = static_cast<int>(std::ceil((area.x1 - area.x0) / cell)) + 1;
   const int ny = static_cast<int>(std::ceil((area.y1 - area.y0) / cell)) + 1;
@@ -43,13 +73,16 @@ Mesh make_terrain(const Terrain& terrain, const Area& area, double cell) {
       const double x = area.x0 + i * cell;
       const double y = area.y0 + j * cell;
       mesh.vertices.push_back(
-          {static_cast<float>(x), static_cast<float>(y), static_cast<float>(terrain.height(x, y)),
+          {static_cast<float>(x), static_cast<float>(y), static_cast<float>(terrain.height(x, y) - lowered),
            static_cast<float>(x / kTerrainTextureMetres), static_cast<float>(y / kTerrainTextureMetres),
-           sun_shade(terrain.normal(x, y))});
+           sun_shade(terrain.normal(x, y)) * tone.at(x, y)});
     }
   }
   for (int j = 0; j + 1 < ny; ++j) {
     for (int i = 0; i + 1 < nx; ++i) {
+      const double x = area.x0 + i * cell;
+      const double y = area.y0 + j * cell;
+      if (x >= hole.x0 && x + cell <= hole.x1 && y >= hole.y0 && y + cell <= hole.y1) continue;
       const auto a = static_cast<std::uint32_t>(j * nx + i);
       const auto b = a + 1;
       const auto c = a + static_cast<std::uint32_t>(nx);
@@ -58,6 +91,10 @@ Mesh make_terrain(const Terrain& terrain, const Area& area, double cell) {
     }
   }
   return mesh;
+}
+
+Area grown(const Area& area, double margin) {
+  return {area.x0 - margin, area.y0 - margin, area.x1 + margin, area.y1 + margin};
 }
 
 Material material(AtlasTile tile, int atlas_size, Rng& rng) {
@@ -119,16 +156,24 @@ Mesh make_object(int kind, const Terrain& terrain, const Eigen::Vector2d& p, int
 StaticScene build_static_scene(std::uint64_t seed, const SceneConfig& config, const Terrain& terrain,
                                const Trajectory& trajectory) {
   const std::vector<Eigen::Vector2d> path = path_points(trajectory);
-  Area area{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-            -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  Area drive{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+             -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (const Eigen::Vector2d& p : path) {
-    area.x0 = std::min(area.x0, p.x() - config.margin_m);
-    area.y0 = std::min(area.y0, p.y() - config.margin_m);
-    area.x1 = std::max(area.x1, p.x() + config.margin_m);
-    area.y1 = std::max(area.y1, p.y() + config.margin_m);
+    drive.x0 = std::min(drive.x0, p.x());
+    drive.y0 = std::min(drive.y0, p.y());
+    drive.x1 = std::max(drive.x1, p.x());
+    drive.y1 = std::max(drive.y1, p.y());
   }
+  const Area area = grown(drive, config.margin_m);
   StaticScene scene;
-  scene.terrain = make_terrain(terrain, area, config.terrain_cell_m);
+  // Fine cells near the drive, four times coarser beyond (where a cell is a few pixels at most).
+  const Area near = grown(drive, std::min(config.margin_m, kFineTerrainMarginM));
+  const Area nothing{0, 0, 0, 0};
+  Rng tone_rng(seed, Stream::kTerrain, 1);
+  const GroundTone tone(tone_rng);
+  scene.terrain = make_terrain(terrain, tone, near, config.terrain_cell_m, nothing, 0.0);
+  scene.terrain.append(
+      make_terrain(terrain, tone, area, 4 * config.terrain_cell_m, near, kCoarseTerrainDropM));
 
   Rng rng(seed, Stream::kScenery);
   // Dense near the path (close, large in the image), sparse far out (depth variety and the horizon).
