@@ -1,1 +1,16 @@
 # ravon::vo: frames + odometry in, pose + flow report out. Links only hal, OpenCV and Eigen.
+ravon_add_library(NAME vo SOURCES
+  src/correspondence.cpp
+  src/disparity_offset_estimator.cpp
+  src/feature_detector.cpp
+  src/frame_report.cpp
+  src/image_pyramid.cpp
+  src/pose_refiner.cpp
+  src/preemptive_ransac.cpp
+  src/rectifier.cpp
+  src/rigid_solver.cpp
+  src/stereo_matcher.cpp
+  src/stereo_odometry.cpp
+  src/temporal_tracker.cpp)
+target_link_libraries(ravon_vo PUBLIC ravon::hal Eigen3::Eigen opencv_core opencv_imgproc opencv_video
+  opencv_calib3d)

@@ -1,0 +1,15 @@
+add_library(vo_test_synthetic STATIC synthetic.cpp)
+ravon_target_defaults(vo_test_synthetic)
+target_link_libraries(vo_test_synthetic PUBLIC ravon::vo opencv_imgproc)
+
+ravon_add_test(vo_tests
+  SOURCES
+    feature_detector_test.cpp
+    pose_refiner_test.cpp
+    preemptive_ransac_test.cpp
+    rectifier_test.cpp
+    rigid_solver_test.cpp
+    stereo_matcher_test.cpp
+    stereo_odometry_test.cpp
+    temporal_tracker_test.cpp
+  LINKS vo_test_synthetic ravon::vo)

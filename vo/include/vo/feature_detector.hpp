@@ -1,0 +1,50 @@
+#pragma once
+// Harris corners spread over the image by a bucket grid. Only buckets that hold fewer features than
+// their share are refilled, so surviving tracks are kept and new corners go where tracks ended.
+// The response is OpenCV's Harris measure, det(M) - k tr(M)^2 of the 3x3-summed structure tensor, but
+// computed from the derivatives the LK pyramid already holds instead of a second Sobel pass.
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "vo/image_pyramid.hpp"
+#include "vo/params.hpp"
+
+namespace ravon::vo {
+
+class FeatureDetector {
+ public:
+  FeatureDetector(const DetectorParams& params, cv::Size image_size);
+
+  // Appends new corners to `points` (the existing ones stay first and unchanged) and returns how many
+  // were added. New corners keep `min_distance_px` from every point already there.
+  int refill(const ImagePyramid& pyramid, std::vector<cv::Point2f>& points);
+
+  // The Harris response of the pyramid's base level (for tests and overlays).
+  const cv::Mat& response() const { return response_; }
+  void compute_response(const ImagePyramid& pyramid);
+
+  int bucket_of(cv::Point2f p) const;
+  int bucket_count() const { return params_.bucket_cols * params_.bucket_rows; }
+
+ private:
+  struct Candidate {
+    float response;
+    cv::Point2f position;
+  };
+  bool far_from_taken(cv::Point2f p) const;
+  void take(cv::Point2f p);
+  void fill_bucket(int bucket, int wanted, float threshold, std::vector<cv::Point2f>& points);
+
+  static constexpr int kPerCell = 4;
+  DetectorParams params_;
+  cv::Size size_;
+  int cell_cols_ = 0, cell_rows_ = 0;
+  cv::Mat response_;
+  std::vector<int> bucket_fill_;
+  std::vector<int> cell_count_;
+  std::vector<cv::Point2f> cell_points_;  // kPerCell slots per cell
+  std::vector<Candidate> candidates_;
+  std::vector<float> row_sums_;  // three rows of horizontally summed Ix^2, IxIy, Iy^2
+};
+
+}  // namespace ravon::vo

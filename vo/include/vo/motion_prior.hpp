@@ -1,0 +1,15 @@
+#pragma once
+// A motion prediction from another sensor (wheel odometry), given to a step in the rectified left
+// camera frame. The filtering stage uses it to seed the tracker and to gate tracks.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace ravon::vo {
+
+struct MotionPrior {
+  Eigen::Isometry3d camera_delta = Eigen::Isometry3d::Identity();  // maps points at t-1 into the frame at t
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();  // translation, rotation
+  double age_s = 0;  // time since the odometry sample the prediction is based on
+};
+
+}  // namespace ravon::vo

@@ -1,0 +1,77 @@
+#pragma once
+// Every tunable of the pipeline, with one set of defaults that serves every data set. Distances are
+// given in baselines, so the same values hold for a 11 cm and a 54 cm stereo rig.
+#include <cstdint>
+
+namespace ravon::vo {
+
+struct DetectorParams {
+  int bucket_cols = 12;
+  int bucket_rows = 4;
+  int features_per_bucket = 12;
+  int min_distance_px = 10;
+  double harris_k = 0.04;
+  double quality_level = 0.001;  // of the strongest response in the image
+  int border_px = 12;
+};
+
+struct TrackerParams {
+  int window_px = 11;
+  int levels = 4;         // pyramid levels above the base image
+  int check_levels = 1;   // the backward check starts at the forward result, so it needs few levels
+  int guided_levels = 2;  // a stereo search seeded with the previous disparity needs fewer levels
+  int max_iterations = 10;
+  double epsilon = 0.02;
+  double min_eigen_threshold = 1e-4;
+  double forward_backward_px = 0.5;
+};
+
+struct StereoParams {
+  double max_dy_px = 1.0;
+  double min_disparity_px = 0.5;
+  double max_disparity_px = 200.0;
+  double left_right_px = 0.5;  // left-right consistency of the match
+  double min_depth_baselines = 2.0;
+  double max_depth_baselines = 160.0;
+  double disparity_sigma_px = 0.3;  // the match's disparity noise, for the depth uncertainty
+};
+
+struct RansacParams {
+  int hypotheses = 256;
+  int block_size = 0;  // observations per preemption block; 0 picks it from the count
+  double inlier_threshold_px = 2.0;
+  double min_sample_spread_baselines = 0.5;  // the minimal sample's points must lie apart
+  std::uint64_t seed = 42;
+};
+
+struct RefineParams {
+  int iterations = 8;
+  double huber_px = 1.0;
+  double pixel_sigma_px = 0.5;
+  bool estimate_disparity_offset = true;
+  int offset_window_frames = 30;
+  double offset_prior_sigma_px = 0.5;  // pulls the windowed offset to zero when the data say little
+};
+
+struct KeyframeParams {
+  double min_translation_baselines = 0.1;
+  double min_rotation_deg = 0.5;
+  double min_tracked_fraction = 0.6;  // below it, a new keyframe is taken
+};
+
+struct FailureParams {
+  int min_inliers = 12;
+  double min_image_stddev = 2.0;  // grey levels; below it the frame is black or blinded
+};
+
+struct OdometryParams {
+  DetectorParams detector;
+  TrackerParams tracker;
+  StereoParams stereo;
+  RansacParams ransac;
+  RefineParams refine;
+  KeyframeParams keyframe;
+  FailureParams failure;
+};
+
+}  // namespace ravon::vo

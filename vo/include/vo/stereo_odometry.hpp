@@ -1,0 +1,115 @@
+#pragma once
+// The visual odometry step (DESIGN.md steps 1-4, 7 and 8): rectify, build pyramids, track the reference
+// frame's features into the current left image, match them into the right image, estimate the motion by
+// preemptive RANSAC and refine it, then chain it into the camera and vehicle poses. The reference frame
+// is kept while the motion stays small, so a standing vehicle does not drift.
+//
+// Nothing throws on the hot path: a bad frame gives a failed step with a reason and the pose is held.
+// One-thread and two-thread modes are set by the caller with cv::setNumThreads(1 or 2); the stages run
+// through OpenCV's parallel loops and vo starts no threads of its own.
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "hal/calibration.hpp"
+#include "hal/result.hpp"
+#include "hal/stereo_frame.hpp"
+#include "vo/disparity_offset_estimator.hpp"
+#include "vo/feature_detector.hpp"
+#include "vo/frame_report.hpp"
+#include "vo/image_pyramid.hpp"
+#include "vo/motion_prior.hpp"
+#include "vo/params.hpp"
+#include "vo/pose_refiner.hpp"
+#include "vo/preemptive_ransac.hpp"
+#include "vo/rectifier.hpp"
+#include "vo/stereo_matcher.hpp"
+#include "vo/temporal_tracker.hpp"
+#include "vo/track_filter.hpp"
+
+namespace ravon::vo {
+
+struct StepResult {
+  bool ok = false;
+  FailureReason failure = FailureReason::kNone;
+  // world_from_camera of the rectified left camera; the world is that camera at the first frame.
+  Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();
+  // world_from_vehicle through the calibration's body_from_left; the world is the vehicle at the first frame.
+  Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();
+  // The camera motion since the previous step: maps points in the previous camera frame into the current.
+  Eigen::Isometry3d camera_delta = Eigen::Isometry3d::Identity();
+};
+
+class StereoOdometry {
+ public:
+  static hal::Result<StereoOdometry> create(const hal::StereoCalibration& calibration,
+                                            const OdometryParams& params = {});
+
+  // Mono8 frames only; the images are viewed, not copied.
+  StepResult step(const hal::StereoFrame& frame, const MotionPrior* prior = nullptr);
+  StepResult step(const cv::Mat& left, const cv::Mat& right, std::uint64_t sequence,
+                  const MotionPrior* prior = nullptr);
+
+  const FrameReport& report() const { return report_; }
+  const StereoGeometry& geometry() const { return rectifier_.geometry(); }
+  const Eigen::Isometry3d& camera_pose() const { return camera_pose_; }
+  const Eigen::Isometry3d& vehicle_from_camera() const { return vehicle_from_camera_; }
+  // The filter is not owned and must outlive the odometry; null removes it.
+  void set_track_filter(TrackFilter* filter) { filter_ = filter; }
+
+ private:
+  StereoOdometry(const Rectifier& rectifier, const hal::StereoCalibration& calibration,
+                 const OdometryParams& params);
+  using Clock = std::chrono::steady_clock;
+
+  StepResult fail(FailureReason reason, Clock::time_point start);
+  StepResult finish(const Eigen::Isometry3d& key_to_current, Clock::time_point start);
+  bool is_blank(const cv::Mat& image) const;
+  void start_keyframe(std::size_t kept);
+  void seed_from_prior(const MotionPrior& prior);
+  void match_tracked();
+  void build_correspondences(const MotionPrior* prior);
+  bool estimate(Eigen::Isometry3d& key_to_current);
+  void retriangulate();
+  bool keep_keyframe(const Eigen::Isometry3d& key_to_current) const;
+  void keep_inlier_tracks();
+
+  OdometryParams params_;
+  Rectifier rectifier_;
+  FeatureDetector detector_;
+  TemporalTracker tracker_;
+  StereoMatcher matcher_;
+  PreemptiveRansac ransac_;
+  PoseRefiner refiner_;
+  DisparityOffsetEstimator offset_;
+  TrackFilter* filter_ = nullptr;
+  Eigen::Isometry3d vehicle_from_camera_ = Eigen::Isometry3d::Identity();
+
+  cv::Mat left_, right_, previous_raw_;
+  bool has_previous_ = false;
+  ImagePyramid key_pyramid_, left_pyramid_, right_pyramid_;
+
+  // The reference (key) frame's features and their stereo observations.
+  std::vector<cv::Point2f> key_points_;
+  std::vector<StereoObservation> key_observations_;
+  std::vector<std::uint8_t> key_has_stereo_;
+  bool has_keyframe_ = false;
+
+  std::vector<cv::Point2f> seeds_, current_points_, match_points_;
+  std::vector<std::uint8_t> tracked_, match_ok_, inliers_;
+  std::vector<float> guesses_;
+  std::vector<std::uint32_t> match_feature_;
+  std::vector<StereoObservation> match_observations_, current_observations_;
+  std::vector<std::uint8_t> current_has_stereo_;
+  std::vector<Correspondence> correspondences_;
+  std::vector<TrackClass> verdicts_;
+
+  Eigen::Isometry3d key_pose_ = Eigen::Isometry3d::Identity();         // world_from_key camera
+  Eigen::Isometry3d key_to_previous_ = Eigen::Isometry3d::Identity();  // key points into the previous frame
+  Eigen::Isometry3d camera_pose_ = Eigen::Isometry3d::Identity();
+  FrameReport report_;
+};
+
+}  // namespace ravon::vo

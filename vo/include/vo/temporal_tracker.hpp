@@ -1,0 +1,36 @@
+#pragma once
+// Pyramidal Lucas-Kanade from the previous left image to the current one, with a forward-backward
+// consistency check. Optional per-feature initial positions let a motion predictor seed each search.
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <span>
+#include <vector>
+
+#include "vo/image_pyramid.hpp"
+#include "vo/params.hpp"
+
+namespace ravon::vo {
+
+class TemporalTracker {
+ public:
+  explicit TemporalTracker(const TrackerParams& params) : params_(params) {}
+
+  // Tracks `from` (in `previous`) into `current`. `initial` is empty, or holds one starting position per
+  // point. Writes the tracked positions to `to` and 1/0 per point to `ok`.
+  void track(const ImagePyramid& previous, const ImagePyramid& current, std::span<const cv::Point2f> from,
+             std::span<const cv::Point2f> initial, std::vector<cv::Point2f>& to,
+             std::vector<std::uint8_t>& ok);
+
+ private:
+  TrackerParams params_;
+  std::vector<cv::Point2f> back_;
+  std::vector<std::uint8_t> back_ok_;
+  std::vector<float> error_;
+};
+
+// Runs OpenCV's LK into `to` (which holds the starting positions on entry), reusing the buffers.
+void run_lk(const ImagePyramid& from_pyramid, const ImagePyramid& to_pyramid,
+            std::span<const cv::Point2f> from, std::vector<cv::Point2f>& to, std::vector<std::uint8_t>& ok,
+            std::vector<float>& error, const TrackerParams& params, int max_level);
+
+}  // namespace ravon::vo

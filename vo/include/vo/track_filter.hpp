@@ -1,0 +1,20 @@
+#pragma once
+// The hook where tracks can be dropped before pose estimation: the odometry-predicted filtering
+// (DESIGN.md step 6) implements it. Called only on steps that carry a motion prior.
+#include <span>
+
+#include "vo/correspondence.hpp"
+#include "vo/frame_report.hpp"
+#include "vo/motion_prior.hpp"
+
+namespace ravon::vo {
+
+class TrackFilter {
+ public:
+  virtual ~TrackFilter() = default;
+  // Writes one verdict per correspondence; kWrongFlow drops it before RANSAC.
+  virtual void classify(std::span<const Correspondence> correspondences, const MotionPrior& prior,
+                        const StereoGeometry& geometry, std::span<TrackClass> verdicts) = 0;
+};
+
+}  // namespace ravon::vo

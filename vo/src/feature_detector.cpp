@@ -1,0 +1,157 @@
+#include "vo/feature_detector.hpp"
+
+#include <algorithm>
+
+namespace ravon::vo {
+
+FeatureDetector::FeatureDetector(const DetectorParams& params, cv::Size image_size)
+    : params_(params), size_(image_size) {
+  params_.min_distance_px = std::max(1, params_.min_distance_px);
+  cell_cols_ = size_.width / params_.min_distance_px + 1;
+  cell_rows_ = size_.height / params_.min_distance_px + 1;
+  bucket_fill_.resize(static_cast<std::size_t>(bucket_count()));
+  cell_count_.resize(static_cast<std::size_t>(cell_cols_ * cell_rows_));
+  cell_points_.resize(cell_count_.size() * kPerCell);
+  candidates_.reserve(static_cast<std::size_t>(size_.area() / 8 + 1));
+  response_.create(size_, CV_32F);
+  row_sums_.resize(static_cast<std::size_t>(9 * size_.width));
+}
+
+void FeatureDetector::compute_response(const ImagePyramid& pyramid) {
+  // The pyramid stores image and derivative levels interleaved; [1] holds level 0's (Ix, Iy) as CV_16SC2.
+  const cv::Mat& derivatives = pyramid.levels()[1];
+  const int w = size_.width, h = size_.height;
+  const float k = static_cast<float>(params_.harris_k);
+  response_.setTo(0);
+  auto sum_row = [&](int y, float* out) {
+    const short* d = derivatives.ptr<short>(y);
+    float* a = out;
+    float* b = out + w;
+    float* c = out + 2 * w;
+    float pa = 0, pb = 0, pc = 0, qa = 0, qb = 0, qc = 0;
+    for (int x = 0; x < w; ++x) {
+      const float ix = d[2 * x], iy = d[2 * x + 1];
+      const float xa = ix * ix, xb = ix * iy, xc = iy * iy;
+      if (x >= 2) {
+        a[x - 1] = pa + qa + xa;
+        b[x - 1] = pb + qb + xb;
+        c[x - 1] = pc + qc + xc;
+      }
+      pa = qa, pb = qb, pc = qc;
+      qa = xa, qb = xb, qc = xc;
+    }
+  };
+  const std::size_t stride = static_cast<std::size_t>(3 * w);
+  sum_row(0, row_sums_.data());
+  sum_row(1, row_sums_.data() + stride);
+  for (int y = 1; y < h - 1; ++y) {
+    sum_row(y + 1, row_sums_.data() + static_cast<std::size_t>((y + 1) % 3) * stride);
+    const float* r0 = row_sums_.data() + static_cast<std::size_t>((y - 1) % 3) * stride;
+    const float* r1 = row_sums_.data() + static_cast<std::size_t>(y % 3) * stride;
+    const float* r2 = row_sums_.data() + static_cast<std::size_t>((y + 1) % 3) * stride;
+    float* out = response_.ptr<float>(y);
+    for (int x = 1; x < w - 1; ++x) {
+      const float sa = r0[x] + r1[x] + r2[x];
+      const float sb = r0[x + w] + r1[x + w] + r2[x + w];
+      const float sc = r0[x + 2 * w] + r1[x + 2 * w] + r2[x + 2 * w];
+      const float trace = sa + sc;
+      out[x] = sa * sc - sb * sb - k * trace * trace;
+    }
+  }
+}
+
+int FeatureDetector::bucket_of(cv::Point2f p) const {
+  const int col = std::clamp(
+      static_cast<int>(p.x * static_cast<float>(params_.bucket_cols) / static_cast<float>(size_.width)), 0,
+      params_.bucket_cols - 1);
+  const int row = std::clamp(
+      static_cast<int>(p.y * static_cast<float>(params_.bucket_rows) / static_cast<float>(size_.height)), 0,
+      params_.bucket_rows - 1);
+  return row * params_.bucket_cols + col;
+}
+
+bool FeatureDetector::far_from_taken(cv::Point2f p) const {
+  const int cx = static_cast<int>(p.x) / params_.min_distance_px;
+  const int cy = static_cast<int>(p.y) / params_.min_distance_px;
+  const float min_d2 = static_cast<float>(params_.min_distance_px * params_.min_distance_px);
+  for (int y = std::max(0, cy - 1); y <= std::min(cell_rows_ - 1, cy + 1); ++y) {
+    for (int x = std::max(0, cx - 1); x <= std::min(cell_cols_ - 1, cx + 1); ++x) {
+      const int cell = y * cell_cols_ + x;
+      for (int k = 0; k < cell_count_[cell]; ++k) {
+        const cv::Point2f d = cell_points_[static_cast<std::size_t>(cell * kPerCell + k)] - p;
+        if (d.dot(d) < min_d2) return false;
+      }
+    }
+  }
+  return true;
+}
+
+void FeatureDetector::take(cv::Point2f p) {
+  const int cx = std::clamp(static_cast<int>(p.x) / params_.min_distance_px, 0, cell_cols_ - 1);
+  const int cy = std::clamp(static_cast<int>(p.y) / params_.min_distance_px, 0, cell_rows_ - 1);
+  const int cell = cy * cell_cols_ + cx;
+  if (cell_count_[cell] < kPerCell)
+    cell_points_[static_cast<std::size_t>(cell * kPerCell + cell_count_[cell]++)] = p;
+}
+
+void FeatureDetector::fill_bucket(int bucket, int wanted, float threshold, std::vector<cv::Point2f>& points) {
+  const int col = bucket % params_.bucket_cols, row = bucket / params_.bucket_cols;
+  const int border = std::max(params_.border_px, 1);
+  const int x0 = std::max(border, col * size_.width / params_.bucket_cols);
+  const int x1 = std::min(size_.width - border, (col + 1) * size_.width / params_.bucket_cols);
+  const int y0 = std::max(border, row * size_.height / params_.bucket_rows);
+  const int y1 = std::min(size_.height - border, (row + 1) * size_.height / params_.bucket_rows);
+  candidates_.clear();
+  for (int y = y0; y < y1; ++y) {
+    const float* above = response_.ptr<float>(y - 1);
+    const float* here = response_.ptr<float>(y);
+    const float* below = response_.ptr<float>(y + 1);
+    for (int x = x0; x < x1; ++x) {
+      const float r = here[x];
+      if (r <= threshold || r < here[x - 1] || r <= here[x + 1] || r < above[x - 1] || r < above[x] ||
+          r < above[x + 1] || r <= below[x - 1] || r <= below[x] || r <= below[x + 1]) {
+        continue;
+      }
+      candidates_.push_back({r, cv::Point2f(static_cast<float>(x), static_cast<float>(y))});
+    }
+  }
+  // Only the strongest few can be taken; a few spares cover those too close to existing features.
+  const auto stronger = [](const Candidate& a, const Candidate& b) { return a.response > b.response; };
+  const std::size_t shortlist = std::min(candidates_.size(), static_cast<std::size_t>(8 * wanted + 16));
+  std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(shortlist),
+                    candidates_.end(), stronger);
+  candidates_.resize(shortlist);
+  for (const Candidate& c : candidates_) {
+    if (wanted == 0) break;
+    if (!far_from_taken(c.position)) continue;
+    take(c.position);
+    points.push_back(c.position);
+    --wanted;
+  }
+}
+
+int FeatureDetector::refill(const ImagePyramid& pyramid, std::vector<cv::Point2f>& points) {
+  std::fill(bucket_fill_.begin(), bucket_fill_.end(), 0);
+  std::fill(cell_count_.begin(), cell_count_.end(), 0);
+  for (const cv::Point2f& p : points) {
+    ++bucket_fill_[static_cast<std::size_t>(bucket_of(p))];
+    take(p);
+  }
+  bool any_wanted = false;
+  for (int fill : bucket_fill_) any_wanted = any_wanted || fill < params_.features_per_bucket;
+  if (!any_wanted) return 0;
+
+  compute_response(pyramid);
+  double max_response = 0;
+  cv::minMaxLoc(response_, nullptr, &max_response);
+  if (!(max_response > 0)) return 0;
+  const float threshold = static_cast<float>(max_response * params_.quality_level);
+  const std::size_t before = points.size();
+  for (int b = 0; b < bucket_count(); ++b) {
+    const int wanted = params_.features_per_bucket - bucket_fill_[static_cast<std::size_t>(b)];
+    if (wanted > 0) fill_bucket(b, wanted, threshold, points);
+  }
+  return static_cast<int>(points.size() - before);
+}
+
+}  // namespace ravon::vo

@@ -1,0 +1,367 @@
+#include "vo/stereo_odometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ravon::vo {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point& mark) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - mark).count();
+  mark = now;
+  return ms;
+}
+
+Eigen::Isometry3d to_eigen(const hal::RigidTransform& t) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = t.rotation[static_cast<std::size_t>(3 * i + j)];
+    m(i, 3) = t.translation[static_cast<std::size_t>(i)];
+  }
+  return m;
+}
+
+double rotation_deg(const Eigen::Isometry3d& m) {
+  return Eigen::AngleAxisd(m.linear()).angle() * 180.0 / 3.14159265358979323846;
+}
+
+}  // namespace
+
+hal::Result<StereoOdometry> StereoOdometry::create(const hal::StereoCalibration& calibration,
+                                                   const OdometryParams& params) {
+  auto rectifier = Rectifier::create(calibration);
+  if (!rectifier) return tl::unexpected(rectifier.error());
+  return StereoOdometry(*rectifier, calibration, params);
+}
+
+StereoOdometry::StereoOdometry(const Rectifier& rectifier, const hal::StereoCalibration& calibration,
+                               const OdometryParams& params)
+    : params_(params),
+      rectifier_(rectifier),
+      detector_(params.detector, cv::Size(rectifier.geometry().width, rectifier.geometry().height)),
+      tracker_(params.tracker),
+      matcher_(params.stereo, params.tracker, rectifier.geometry()),
+      ransac_(params.ransac, rectifier.geometry()),
+      refiner_(params.refine, rectifier.geometry()),
+      offset_(params.refine.offset_window_frames, params.refine.offset_prior_sigma_px) {
+  vehicle_from_camera_ = to_eigen(calibration.body_from_left) * rectifier.left_raw_from_rectified();
+  const std::size_t capacity =
+      static_cast<std::size_t>(detector_.bucket_count() * params.detector.features_per_bucket) * 2;
+  for (auto* v : {&key_points_, &seeds_, &current_points_, &match_points_}) v->reserve(capacity);
+  for (auto* v : {&key_has_stereo_, &tracked_, &match_ok_, &inliers_, &current_has_stereo_})
+    v->reserve(capacity);
+  key_observations_.reserve(capacity);
+  match_observations_.reserve(capacity);
+  current_observations_.reserve(capacity);
+  guesses_.reserve(capacity);
+  match_feature_.reserve(capacity);
+  correspondences_.reserve(capacity);
+  verdicts_.reserve(capacity);
+  report_.tracks.reserve(capacity);
+}
+
+StepResult StereoOdometry::step(const hal::StereoFrame& frame, const MotionPrior* prior) {
+  auto view = [](const hal::Image& image) {
+    if (image.empty() || image.format() != hal::PixelFormat::kMono8) return cv::Mat();
+    return cv::Mat(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
+                   image.stride());
+  };
+  const bool mono = frame.left.image.format() == hal::PixelFormat::kMono8 &&
+                    frame.right.image.format() == hal::PixelFormat::kMono8;
+  if (!mono && !frame.left.image.empty() && !frame.right.image.empty()) {
+    report_.sequence = frame.sequence;
+    return fail(FailureReason::kUnsupportedFormat, Clock::now());
+  }
+  return step(view(frame.left.image), view(frame.right.image), frame.sequence, prior);
+}
+
+bool StereoOdometry::is_blank(const cv::Mat& image) const {
+  // Every fourth row is plenty to tell a black or blinded frame.
+  const cv::Mat sparse(image.rows / 4, image.cols, image.type(), image.data, image.step[0] * 4);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(sparse, mean, stddev);
+  return stddev[0] < params_.failure.min_image_stddev;
+}
+
+StepResult StereoOdometry::fail(FailureReason reason, Clock::time_point start) {
+  report_.ok = false;
+  report_.failure = reason;
+  report_.times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  StepResult result;
+  result.failure = reason;
+  result.camera_pose = camera_pose_;
+  result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
+  return result;
+}
+
+StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_raw, std::uint64_t sequence,
+                                const MotionPrior* prior) {
+  const auto start = Clock::now();
+  auto mark = start;
+  report_.sequence = sequence;
+  report_.times = {};
+  report_.tracks.clear();
+  report_.new_keyframe = false;
+  report_.features = report_.tracked = report_.stereo_matched = report_.inliers = report_.hypotheses_scored =
+      0;
+  report_.reprojection_rms_px = 0;
+  report_.disparity_offset_px = offset_.value();
+
+  if (left_raw.empty() || right_raw.empty()) return fail(FailureReason::kEmptyImage, start);
+  if (left_raw.type() != CV_8UC1 || right_raw.type() != CV_8UC1) {
+    return fail(FailureReason::kUnsupportedFormat, start);
+  }
+  const auto& geometry = rectifier_.geometry();
+  if (left_raw.size() != right_raw.size() || left_raw.cols != geometry.width ||
+      left_raw.rows != geometry.height) {
+    return fail(FailureReason::kSizeMismatch, start);
+  }
+  if (is_blank(left_raw) || is_blank(right_raw)) return fail(FailureReason::kBlankImage, start);
+  if (has_previous_ && cv::norm(left_raw, previous_raw_, cv::NORM_INF) == 0) {
+    return fail(FailureReason::kIdenticalFrames, start);
+  }
+  left_raw.copyTo(previous_raw_);
+  has_previous_ = true;
+
+  rectifier_.rectify(left_raw, right_raw, left_, right_);
+  report_.times.rectify_ms = ms_since(mark);
+  left_pyramid_.build(left_, params_.tracker);
+  right_pyramid_.build(right_, params_.tracker);
+  report_.times.pyramid_ms = ms_since(mark);
+
+  if (!has_keyframe_) {
+    key_points_.clear();
+    start_keyframe(0);
+    report_.times.detect_ms = ms_since(mark);
+    report_.features = static_cast<int>(key_points_.size());
+    report_.ok = true;
+    report_.new_keyframe = true;
+    return finish(Eigen::Isometry3d::Identity(), start);
+  }
+
+  report_.features = static_cast<int>(key_points_.size());
+  seeds_.clear();
+  if (prior != nullptr) seed_from_prior(*prior);
+  tracker_.track(key_pyramid_, left_pyramid_, key_points_, seeds_, current_points_, tracked_);
+  report_.times.track_ms = ms_since(mark);
+  match_tracked();
+  report_.times.stereo_ms = ms_since(mark);
+  build_correspondences(prior);
+
+  Eigen::Isometry3d key_to_current;
+  const bool estimated = estimate(key_to_current);
+  if (!estimated) {
+    const FailureReason reason =
+        correspondences_.size() < static_cast<std::size_t>(params_.failure.min_inliers)
+            ? FailureReason::kTooFewFeatures
+            : FailureReason::kTooFewInliers;
+    // Start over from this frame; the pose is held where it was.
+    key_pose_ = camera_pose_;
+    key_to_previous_.setIdentity();
+    key_points_.clear();
+    start_keyframe(0);
+    report_.times.detect_ms = ms_since(mark);
+    return fail(reason, start);
+  }
+  report_.ok = true;
+  if (!keep_keyframe(key_to_current)) {
+    keep_inlier_tracks();
+    key_pose_ = key_pose_ * key_to_current.inverse();
+    start_keyframe(key_points_.size());
+    report_.times.detect_ms = ms_since(mark);
+    report_.new_keyframe = true;
+    const Eigen::Isometry3d delta = key_to_current * key_to_previous_.inverse();
+    key_to_previous_.setIdentity();
+    camera_pose_ = key_pose_;
+    report_.times.total_ms = ms_since(mark) + std::chrono::duration<double, std::milli>(mark - start).count();
+    StepResult result;
+    result.ok = true;
+    result.camera_pose = camera_pose_;
+    result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
+    result.camera_delta = delta;
+    return result;
+  }
+  return finish(key_to_current, start);
+}
+
+StepResult StereoOdometry::finish(const Eigen::Isometry3d& key_to_current, Clock::time_point start) {
+  StepResult result;
+  result.ok = true;
+  result.camera_delta = key_to_current * key_to_previous_.inverse();
+  key_to_previous_ = key_to_current;
+  camera_pose_ = key_pose_ * key_to_current.inverse();
+  result.camera_pose = camera_pose_;
+  result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
+  report_.times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return result;
+}
+
+void StereoOdometry::seed_from_prior(const MotionPrior& prior) {
+  const auto& geometry = rectifier_.geometry();
+  const Eigen::Isometry3d key_to_current = prior.camera_delta * key_to_previous_;
+  seeds_.assign(key_points_.begin(), key_points_.end());
+  for (std::size_t i = 0; i < key_points_.size(); ++i) {
+    if (!key_has_stereo_[i]) continue;
+    const Eigen::Vector3d q = key_to_current * geometry.triangulate(key_observations_[i], offset_.value());
+    if (q.z() <= 0) continue;
+    const StereoObservation p = geometry.project(q, offset_.value());
+    if (p.u_left >= 0 && p.v >= 0 && p.u_left < geometry.width && p.v < geometry.height) {
+      seeds_[i] = cv::Point2f(static_cast<float>(p.u_left), static_cast<float>(p.v));
+    }
+  }
+}
+
+void StereoOdometry::match_tracked() {
+  match_points_.clear();
+  guesses_.clear();
+  match_feature_.clear();
+  for (std::size_t i = 0; i < key_points_.size(); ++i) {
+    if (!tracked_[i]) continue;
+    match_points_.push_back(current_points_[i]);
+    const StereoObservation& key = key_observations_[i];
+    guesses_.push_back(key_has_stereo_[i] ? static_cast<float>(key.u_left - key.u_right) : -1.0f);
+    match_feature_.push_back(static_cast<std::uint32_t>(i));
+  }
+  matcher_.match(left_pyramid_, right_pyramid_, match_points_, guesses_, offset_.value(), match_observations_,
+                 match_ok_);
+  current_has_stereo_.assign(key_points_.size(), 0);
+  current_observations_.resize(key_points_.size());
+  for (std::size_t k = 0; k < match_feature_.size(); ++k) {
+    current_has_stereo_[match_feature_[k]] = match_ok_[k];
+    current_observations_[match_feature_[k]] = match_observations_[k];
+  }
+}
+
+void StereoOdometry::build_correspondences(const MotionPrior* prior) {
+  const auto& geometry = rectifier_.geometry();
+  const double offset = offset_.value();
+  correspondences_.clear();
+  for (std::size_t i = 0; i < key_points_.size(); ++i) {
+    TrackReport track{key_points_[i], current_points_[i], TrackStatus::kLost, TrackClass::kUnclassified};
+    if (tracked_[i]) {
+      ++report_.tracked;
+      track.status = TrackStatus::kNoStereo;
+      if (key_has_stereo_[i] && current_has_stereo_[i]) {
+        Correspondence c;
+        c.previous = key_observations_[i];
+        c.current = current_observations_[i];
+        c.previous_point = geometry.triangulate(c.previous, offset);
+        c.current_point = geometry.triangulate(c.current, offset);
+        const double s1 = matcher_.depth_sigma(c.previous_point.z()),
+                     s2 = matcher_.depth_sigma(c.current_point.z());
+        c.weight = 1.0 / (s1 * s1 + s2 * s2);
+        c.track = static_cast<std::uint32_t>(i);
+        correspondences_.push_back(c);
+        track.status = TrackStatus::kOutlier;
+      }
+    }
+    report_.tracks.push_back(track);
+  }
+  report_.stereo_matched = static_cast<int>(correspondences_.size());
+  if (filter_ == nullptr || prior == nullptr) return;
+  verdicts_.assign(correspondences_.size(), TrackClass::kUnclassified);
+  filter_->classify(correspondences_, *prior, geometry, verdicts_);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < correspondences_.size(); ++k) {
+    TrackReport& track = report_.tracks[correspondences_[k].track];
+    track.classification = verdicts_[k];
+    if (verdicts_[k] == TrackClass::kWrongFlow) {
+      track.status = TrackStatus::kFiltered;
+    } else {
+      correspondences_[kept++] = correspondences_[k];
+    }
+  }
+  correspondences_.resize(kept);
+}
+
+void StereoOdometry::retriangulate() {
+  const auto& geometry = rectifier_.geometry();
+  for (Correspondence& c : correspondences_) {
+    c.previous_point = geometry.triangulate(c.previous, offset_.value());
+    c.current_point = geometry.triangulate(c.current, offset_.value());
+  }
+}
+
+bool StereoOdometry::estimate(Eigen::Isometry3d& key_to_current) {
+  auto mark = Clock::now();
+  if (correspondences_.size() < static_cast<std::size_t>(std::max(3, params_.failure.min_inliers)))
+    return false;
+  const RansacResult ransac = ransac_.estimate(correspondences_, offset_.value());
+  report_.hypotheses_scored = ransac.hypotheses_scored;
+  if (!ransac.found) return false;
+  int inliers = ransac_.classify(correspondences_, ransac.motion, offset_.value(), inliers_);
+  report_.times.ransac_ms = ms_since(mark);
+  if (inliers < params_.failure.min_inliers) return false;
+
+  Eigen::Isometry3d motion = ransac.motion;
+  if (params_.refine.estimate_disparity_offset) {
+    const RefineResult with_offset =
+        refiner_.refine(correspondences_, inliers_, motion, offset_.value(), true);
+    if (with_offset.ok) {
+      offset_.add(with_offset.disparity_offset, with_offset.offset_information);
+      retriangulate();
+    }
+  }
+  RefineResult refined;
+  for (int pass = 0; pass < 2; ++pass) {
+    refined = refiner_.refine(correspondences_, inliers_, motion, offset_.value(), false);
+    if (!refined.ok) return false;
+    motion = refined.motion;
+    inliers = ransac_.classify(correspondences_, motion, offset_.value(), inliers_);
+    if (inliers < params_.failure.min_inliers) return false;
+  }
+  report_.times.refine_ms = ms_since(mark);
+  if (!motion.matrix().allFinite()) return false;
+  report_.inliers = inliers;
+  report_.reprojection_rms_px = refined.rms_px;
+  report_.disparity_offset_px = offset_.value();
+  for (std::size_t k = 0; k < correspondences_.size(); ++k) {
+    if (inliers_[k]) report_.tracks[correspondences_[k].track].status = TrackStatus::kInlier;
+  }
+  key_to_current = motion;
+  return true;
+}
+
+bool StereoOdometry::keep_keyframe(const Eigen::Isometry3d& key_to_current) const {
+  const auto& k = params_.keyframe;
+  const bool small =
+      key_to_current.translation().norm() < k.min_translation_baselines * geometry().baseline &&
+      rotation_deg(key_to_current) < k.min_rotation_deg;
+  const bool enough = static_cast<double>(report_.inliers) >= k.min_tracked_fraction * report_.features;
+  return small && enough;
+}
+
+void StereoOdometry::keep_inlier_tracks() {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < key_points_.size(); ++i) {
+    if (report_.tracks[i].status != TrackStatus::kInlier) continue;
+    key_points_[kept] = current_points_[i];
+    key_observations_[kept] = current_observations_[i];
+    key_has_stereo_[kept] = 1;
+    ++kept;
+  }
+  key_points_.resize(kept);
+  key_observations_.resize(kept);
+  key_has_stereo_.resize(kept);
+}
+
+void StereoOdometry::start_keyframe(std::size_t kept) {
+  key_points_.resize(kept);
+  detector_.refill(left_pyramid_, key_points_);
+  // Match only the new corners; the kept ones carry their current stereo observation.
+  match_points_.assign(key_points_.begin() + static_cast<std::ptrdiff_t>(kept), key_points_.end());
+  guesses_.clear();
+  matcher_.match(left_pyramid_, right_pyramid_, match_points_, guesses_, offset_.value(), match_observations_,
+                 match_ok_);
+  key_observations_.resize(key_points_.size());
+  key_has_stereo_.resize(key_points_.size());
+  for (std::size_t k = 0; k < match_points_.size(); ++k) {
+    key_observations_[kept + k] = match_observations_[k];
+    key_has_stereo_[kept + k] = match_ok_[k];
+  }
+  key_pyramid_.swap(left_pyramid_);
+  has_keyframe_ = true;
+}
+
+}  // namespace ravon::vo
