@@ -36,6 +36,11 @@ function(ravon_add_test name)
   ravon_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LINKS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE RAVON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}"
-                       ENVIRONMENT "RAVON_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+  # An empty LABELS value would swallow the next property name, so LABELS goes in only when given.
+  set(properties ENVIRONMENT "RAVON_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+  if(ARG_LABELS)
+    string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
+    list(APPEND properties LABELS "${labels}")
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
