@@ -12,7 +12,7 @@ namespace ravon::mocks::testing {
 class TempFolder {
  public:
   TempFolder() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "ravon-test-XXXXXX").string();
+    std::string pattern = (std::filesystem::temp_directory_path() / "ravon-dataset-test-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) std::abort();
     path_ = pattern;
   }
