@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -38,6 +40,11 @@ ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);
     dup2(pipe_fds[1], STDOUT_FILENO);
+    // Under ThreadSanitizer the child needs the same runtime options as the test (see tsan_options.cpp).
+    if (const char* tsan = std::getenv("TSAN_OPTIONS")) {
+      const std::string options = std::string(tsan) + ":detect_deadlocks=0";
+      setenv("TSAN_OPTIONS", options.c_str(), 1);
+    }
     std::vector<char*> args;
     for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
     args.push_back(nullptr);

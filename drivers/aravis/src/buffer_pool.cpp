@@ -1,5 +1,6 @@
 #include "buffer_pool.hpp"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace ravon::aravis {
@@ -47,8 +48,9 @@ BufferPool::BufferPool(ArvStream* stream)
 
 std::shared_ptr<BufferPool> BufferPool::create(ArvStream* stream, std::size_t payload, int count) {
   std::shared_ptr<BufferPool> pool(new BufferPool(stream));
-  pool->slots_.resize(static_cast<std::size_t>(count));
-  for (std::size_t i = 0; i < pool->slots_.size(); ++i) {
+  pool->slot_count_ = static_cast<std::size_t>(std::max(count, 1));
+  pool->slots_ = std::make_unique<Slot[]>(pool->slot_count_);
+  for (std::size_t i = 0; i < pool->slot_count_; ++i) {
     // The slot index rides along as the buffer's user data.
     ArvBuffer* buffer = arv_buffer_new_full(
         payload, nullptr, reinterpret_cast<gpointer>(static_cast<std::uintptr_t>(i)), nullptr);
@@ -58,8 +60,15 @@ std::shared_ptr<BufferPool> BufferPool::create(ArvStream* stream, std::size_t pa
   return pool;
 }
 
+void BufferPool::requeue(std::size_t slot) {
+  slots_[slot].lent.store(false, std::memory_order_release);
+  arv_stream_push_buffer(stream_.get(), slots_[slot].buffer);
+}
+
 hal::Image BufferPool::lend(ArvBuffer* buffer, int width, int height, hal::PixelFormat format) {
   const auto slot = reinterpret_cast<std::uintptr_t>(arv_buffer_get_user_data(buffer));
+  // Acquire: the last holder's release in requeue() happens before this lending.
+  slots_[slot].lent.exchange(true, std::memory_order_acquire);
   std::size_t size = 0;
   const auto* data = static_cast<const std::uint8_t*>(arv_buffer_get_image_data(buffer, &size));
   std::shared_ptr<const void> keep_alive(data, KeepPixels{}, SlotAllocator<char>(shared_from_this(), slot));

@@ -4,9 +4,9 @@
 // lives in the buffer's own slot, so lending allocates nothing per frame.
 #include <arv.h>
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
-#include <vector>
 
 #include "glib_ptr.hpp"
 #include "hal/image.hpp"
@@ -30,15 +30,19 @@ class BufferPool : public std::enable_shared_from_this<BufferPool> {
   struct Slot {
     alignas(std::max_align_t) std::byte control_block[kControlBlockBytes];
     ArvBuffer* buffer = nullptr;
+    // Hands the slot from the thread that let the image go to the streaming thread that lends it next.
+    // Aravis's queues order the two as well, but with GLib futexes that ThreadSanitizer cannot see.
+    std::atomic<bool> lent{false};
   };
   template <typename T>
   friend class SlotAllocator;
 
   explicit BufferPool(ArvStream* stream);
-  void requeue(std::size_t slot) { arv_stream_push_buffer(stream_.get(), slots_[slot].buffer); }
+  void requeue(std::size_t slot);
 
   GObjectPtr<ArvStream> stream_;  // a reference of our own: lent images keep the stream alive
-  std::vector<Slot> slots_;
+  std::unique_ptr<Slot[]> slots_;
+  std::size_t slot_count_ = 0;
 };
 
 }  // namespace ravon::aravis
