@@ -1,18 +1,22 @@
 // ravon-odom-node: publishes wheel odometry as nav_msgs/Odometry over Cyclone DDS (rt/odom by default),
-// and the health of its clock on /time_health, for the computers that run the visual odometry.
-// Source for now: a synthetic drive (a line or a circle at a rate). Stops cleanly on SIGINT/SIGTERM.
+// and the health of the clock that stamps it on /time_health, for the computers that run the visual
+// odometry. Sources: a synthetic drive, an SLCAN adapter with the encoder DSP behind it, or a simulated
+// DSP on a mock bus. Stops cleanly on SIGINT/SIGTERM.
 #include <signal.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
+#include "can_source.hpp"
+#include "drivers/can/slcan_bus.hpp"
 #include "drivers/dds/host_clock.hpp"
 #include "drivers/dds/odometry_publisher.hpp"
-#include "drivers/dds/status_conversion.hpp"
-#include "synthetic_drive.hpp"
+#include "mock_dsp.hpp"
+#include "synthetic_source.hpp"
 
 namespace {
 
@@ -21,22 +25,56 @@ using drivers::dds::host_now;
 
 struct Options {
   drivers::dds::OdometryPublisherConfig publisher;
+  std::string source = "synthetic";
   odom_node::SyntheticDriveConfig drive;
   double rate_hz = 100;
+  std::string slcan_device;
+  std::uint32_t can_bitrate = 500'000;
+  drivers::can::WheelGeometry geometry;
   double duration_s = 0;
   double wait_for_subscriber_s = 0;
   std::string dds_config;
 };
 
-timespec to_timespec(std::int64_t ns) {
-  return timespec{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+bool stop_requested(const sigset_t& signals) {
+  const timespec now{0, 0};
+  return sigtimedwait(&signals, nullptr, &now) > 0;
 }
 
-// Waits for `ns` or for a blocked SIGINT/SIGTERM, whichever comes first; true when a signal came.
-bool signalled_within(const sigset_t& signals, std::int64_t ns) {
-  if (ns <= 0) ns = 0;
-  const timespec wait = to_timespec(ns);
-  return sigtimedwait(&signals, nullptr, &wait) > 0;
+// The source and, for mock-can, the simulated DSP that feeds it (declared after it, so it stops first).
+struct Source {
+  std::unique_ptr<odom_node::OdometrySource> source;
+  std::unique_ptr<odom_node::MockDsp> mock_dsp;
+};
+
+hal::Result<Source> make_source(const Options& options) {
+  Source made;
+  if (options.source == "synthetic") {
+    made.source = std::make_unique<odom_node::SyntheticSource>(options.drive, options.rate_hz);
+    return made;
+  }
+  if (options.source == "slcan") {
+    auto bus = std::make_unique<drivers::can::SlcanBus>(drivers::can::SlcanConfig{
+        options.slcan_device, options.can_bitrate, true, std::chrono::milliseconds(500)});
+    auto can = odom_node::CanSource::create(std::move(bus), options.geometry);
+    if (!can) return tl::unexpected(can.error());
+    made.source = std::move(*can);
+    return made;
+  }
+  auto bus = std::make_unique<mocks::can::ScriptedCanBus>();
+  mocks::can::ScriptedCanBus& bus_ref = *bus;
+  auto can = odom_node::CanSource::create(std::move(bus), options.geometry);
+  if (!can) return tl::unexpected(can.error());
+  made.source = std::move(*can);
+  made.mock_dsp =
+      std::make_unique<odom_node::MockDsp>(bus_ref, options.geometry, options.drive, options.rate_hz);
+  return made;
+}
+
+template <typename Message>
+hal::Result<drivers::dds::Writer<Message>> status_writer(const drivers::dds::Participant& participant,
+                                                         const drivers::dds::Topic<Message>& topic) {
+  return drivers::dds::Writer<Message>::create(participant, topic, drivers::dds::QosProfile::kStatus);
 }
 
 int run(const Options& options, const sigset_t& signals) {
@@ -51,20 +89,20 @@ int run(const Options& options, const sigset_t& signals) {
     spdlog::error("cannot publish odometry: {}", publisher.error().message);
     return 1;
   }
-  auto health_name = drivers::dds::dds_topic_name(drivers::dds::kTimeHealthTopic);
-  auto health_topic = drivers::dds::Topic<drivers::dds::TimeHealthMsg>::create(*participant, *health_name);
-  if (!health_topic) {
-    spdlog::error("cannot create the time-health topic: {}", health_topic.error().message);
-    return 1;
-  }
-  auto health_writer = drivers::dds::Writer<drivers::dds::TimeHealthMsg>::create(
-      *participant, *health_topic, drivers::dds::QosProfile::kStatus);
+  auto health_topic = drivers::dds::Topic<drivers::dds::TimeHealthMsg>::create(
+      *participant, "rt" + std::string(drivers::dds::kTimeHealthTopic));
+  auto health_writer =
+      health_topic ? status_writer(*participant, *health_topic) : tl::unexpected(health_topic.error());
   if (!health_writer) {
     spdlog::error("cannot publish time health: {}", health_writer.error().message);
     return 1;
   }
-  spdlog::info("publishing wheel odometry on rt{} at {} Hz (synthetic {} drive)", options.publisher.topic,
-               options.rate_hz, options.drive.shape == odom_node::DriveShape::kLine ? "line" : "circle");
+  auto source = make_source(options);
+  if (!source) {
+    spdlog::error("--source {}: {}", options.source, source.error().message);
+    return 1;
+  }
+  spdlog::info("publishing wheel odometry from {} on rt{}", options.source, options.publisher.topic);
 
   if (options.wait_for_subscriber_s > 0) {
     const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -75,39 +113,49 @@ int run(const Options& options, const sigset_t& signals) {
     }
   }
 
-  odom_node::SyntheticDrive drive(options.drive);
-  const auto period_ns = static_cast<std::int64_t>(1e9 / options.rate_hz);
-  const std::int64_t health_period_ns = 1'000'000'000;
-  const auto duration_ns = static_cast<std::int64_t>(options.duration_s * 1e9);
+  constexpr std::int64_t kHealthPeriodNs = 1'000'000'000;
   const hal::HostTime start = host_now();
-  std::int64_t next_health_ns = 0;
+  std::int64_t next_health_ns = start.ns;
   std::uint64_t published = 0;
   std::uint64_t failed = 0;
-  for (std::int64_t k = 0;; ++k) {
-    const std::int64_t due_ns = k * period_ns;
-    if (duration_ns > 0 && due_ns > duration_ns) break;
-    if (signalled_within(signals, start.ns + due_ns - host_now().ns)) {
+  int exit_code = 0;
+  for (;;) {
+    if (stop_requested(signals)) {
       spdlog::info("signal received, stopping");
       break;
     }
     const hal::HostTime now = host_now();
-    if (auto sent = publisher->publish(drive.sample(now.ns - start.ns, now)); sent) {
-      ++published;
-    } else if (failed++ == 0) {
-      spdlog::warn("publishing failed (further failures only counted): {}", sent.error().message);
-    }
-    if (due_ns >= next_health_ns) {
-      next_health_ns += health_period_ns;
-      // The synthetic source samples on the host clock itself: its mapping is exact and always ready.
-      drivers::dds::TimeHealth health{hal::SystemTime{now.ns}, "synthetic", true, 0, 0, published, 0, 0, 0};
+    if (options.duration_s > 0 && static_cast<double>(now.ns - start.ns) * 1e-9 > options.duration_s) break;
+    if (now.ns >= next_health_ns) {
+      next_health_ns += kHealthPeriodNs;
       drivers::dds::TimeHealthMsg message{};
+      const drivers::dds::TimeHealth health = source->source->time_health(hal::SystemTime{now.ns});
       drivers::dds::to_ros_time_health(health, message);
       if (auto sent = health_writer->write(message); !sent)
         spdlog::warn("time health: {}", sent.error().message);
     }
+    auto sample = source->source->next(std::chrono::milliseconds(100));
+    if (!sample) {
+      const hal::ErrorCode code = sample.error().code;
+      if (code == hal::ErrorCode::kTimeout) continue;
+      if (code == hal::ErrorCode::kDisconnected) {
+        spdlog::warn("source: {}; waiting for it to come back", sample.error().message);
+        continue;
+      }
+      if (code != hal::ErrorCode::kEndOfStream) {
+        spdlog::error("source: {}", sample.error().message);
+        exit_code = 1;
+      }
+      break;
+    }
+    if (auto sent = publisher->publish(*sample); sent) {
+      ++published;
+    } else if (failed++ == 0) {
+      spdlog::warn("publishing failed (further failures only counted): {}", sent.error().message);
+    }
   }
   spdlog::info("published {} samples, {} failed", published, failed);
-  return failed == 0 ? 0 : 1;
+  return failed == 0 ? exit_code : 1;
 }
 
 }  // namespace
@@ -115,21 +163,38 @@ int run(const Options& options, const sigset_t& signals) {
 int main(int argc, char** argv) {
   Options options;
   CLI::App app{
-      "Publishes wheel odometry (nav_msgs/Odometry, best-effort) over Cyclone DDS, ROS 2 naming: "
-      "topic /odom is the DDS topic rt/odom. Source: a synthetic drive. Ctrl-C stops it."};
+      "Publishes wheel odometry (nav_msgs/Odometry, best-effort) over Cyclone DDS with ROS 2 naming: "
+      "topic /odom is the DDS topic rt/odom. Ctrl-C stops it."};
   app.add_option("--topic", options.publisher.topic, "ROS 2 topic name of the odometry")
       ->capture_default_str();
   app.add_option("--frame", options.publisher.frames.frame, "header.frame_id")->capture_default_str();
   app.add_option("--child-frame", options.publisher.frames.child, "child_frame_id")->capture_default_str();
-  app.add_option("--rate", options.rate_hz, "samples per second")
-      ->check(CLI::Range(0.1, 10000.0))
+  app.add_option(
+         "--source", options.source,
+         "synthetic: a scripted drive; slcan: the encoder DSP behind an SLCAN adapter; mock-can: a "
+         "simulated DSP driving the scripted path on a mock bus, through the real decoder and kinematics")
+      ->check(CLI::IsMember({"synthetic", "slcan", "mock-can"}))
       ->capture_default_str();
+  auto* drive_group = app.add_option_group("drive", "the scripted drive (synthetic, mock-can)");
   std::string drive = "circle";
-  app.add_option("--drive", drive, "synthetic drive: line or circle")
+  drive_group->add_option("--drive", drive, "line or circle")
       ->check(CLI::IsMember({"line", "circle"}))
       ->capture_default_str();
-  app.add_option("--speed", options.drive.speed_mps, "forward speed, m/s")->capture_default_str();
-  app.add_option("--yaw-rate", options.drive.yaw_rate_rps, "turn rate of the circle, rad/s")
+  drive_group->add_option("--speed", options.drive.speed_mps, "forward speed, m/s")->capture_default_str();
+  drive_group->add_option("--yaw-rate", options.drive.yaw_rate_rps, "turn rate of the circle, rad/s")
+      ->capture_default_str();
+  drive_group->add_option("--rate", options.rate_hz, "samples per second")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  auto* can_group = app.add_option_group("can", "the CAN bus and the vehicle (slcan, mock-can)");
+  can_group->add_option("--slcan-device", options.slcan_device, "the SLCAN adapter's tty, e.g. /dev/ttyACM0");
+  can_group->add_option("--can-bitrate", options.can_bitrate, "CAN bit rate")->capture_default_str();
+  can_group->add_option("--wheel-radius", options.geometry.wheel_radius_m, "m")->capture_default_str();
+  can_group->add_option("--ticks-per-revolution", options.geometry.ticks_per_revolution)
+      ->capture_default_str();
+  can_group->add_option("--wheelbase", options.geometry.wheelbase_m, "front to rear axle, m")
+      ->capture_default_str();
+  can_group->add_option("--track", options.geometry.track_m, "left to right wheel centre, m")
       ->capture_default_str();
   app.add_option("--duration", options.duration_s, "seconds to publish; 0: until Ctrl-C")
       ->check(CLI::NonNegativeNumber)
@@ -143,15 +208,19 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   options.drive.shape = drive == "line" ? odom_node::DriveShape::kLine : odom_node::DriveShape::kCircle;
+  options.geometry.effective_track_m = options.geometry.track_m;
 
-  if (auto valid = odom_node::validate(options.drive); !valid) {
-    spdlog::error("{}", valid.error().message);
+  const auto refuse = [](const std::string& why) {
+    spdlog::error("{}", why);
     return 2;
-  }
-  if (auto name = drivers::dds::dds_topic_name(options.publisher.topic); !name) {
-    spdlog::error("--topic: {}", name.error().message);
-    return 2;
-  }
+  };
+  if (auto valid = odom_node::validate(options.drive); !valid) return refuse(valid.error().message);
+  if (auto name = drivers::dds::dds_topic_name(options.publisher.topic); !name)
+    return refuse("--topic: " + name.error().message);
+  if (options.source == "slcan" && options.slcan_device.empty())
+    return refuse("--source slcan needs --slcan-device");
+  if (options.source == "mock-can" && !(options.drive.speed_mps > 0))
+    return refuse("--source mock-can drives forward only: --speed must be positive");
   // Blocked before any thread exists (Cyclone's included), so the signals reach only sigtimedwait.
   sigset_t signals;
   sigemptyset(&signals);

@@ -129,3 +129,43 @@ TEST(TwoProcesses, OdometryFromAnotherProcessSurvivesARestartOfTheNode) {
 
 }  // namespace
 }  // namespace ravon::drivers::dds
+
+namespace ravon::drivers::dds {
+namespace {
+
+TEST(TwoProcesses, NodeOnAMockDspPublishesWhatTheDecoderAndKinematicsMake) {
+  dds_testing::use_loopback_config();
+  auto participant = Participant::create();
+  ASSERT_TRUE(participant) << participant.error().message;
+  OdometrySubscriberConfig config;
+  config.topic = dds_testing::private_topic("/odom_can");
+  OdometryCollector collected;
+  auto subscriber = OdometrySubscriber::create(*participant, config, collected.handlers());
+  ASSERT_TRUE(subscriber) << subscriber.error().message;
+
+  constexpr double kRate = 100;
+  constexpr double kLineSpeed = 1.0;
+  ChildProcess node({RAVON_ODOM_NODE, "--source", "mock-can", "--topic", config.topic, "--drive", "line",
+                     "--speed", std::to_string(kLineSpeed), "--rate", std::to_string(kRate)});
+  ASSERT_TRUE(collected.wait_for([](const auto& s, const auto&) { return s.size() >= 150; }, 30s))
+      << "received " << collected.sample_count();
+  EXPECT_EQ(node.stop(), 0);
+
+  const auto received = collected.samples();
+  ASSERT_TRUE(collected.gaps().empty()) << to_string(collected.gaps()[0].cause);
+  for (std::size_t i = 1; i < received.size(); ++i) {
+    const auto& s = received[i].sample;
+    EXPECT_NEAR(s.pose.y, 0, 1e-9) << i;
+    EXPECT_NEAR(s.pose.yaw, 0, 1e-9) << i;
+    EXPECT_GE(s.pose.x, received[i - 1].sample.pose.x) << i;
+    EXPECT_GT(s.stamps.system->ns, received[i - 1].sample.stamps.system->ns) << i;
+  }
+  // The mock DSP rolls the wheels kLineSpeed / kRate per sample; the encoders count whole ticks.
+  const double mean_step = (received.back().sample.pose.x - received.front().sample.pose.x) /
+                           static_cast<double>(received.size() - 1);
+  EXPECT_NEAR(mean_step, kLineSpeed / kRate, 0.05 * kLineSpeed / kRate);
+  EXPECT_GT(received.back().sample.covariance[0], received.front().sample.covariance[0]);
+}
+
+}  // namespace
+}  // namespace ravon::drivers::dds
