@@ -235,12 +235,18 @@ TEST_F(BadConfiguration, EachRefusalNamesTheCameraAndTheValue) {
   EXPECT_NE(message.find("frame rate 100000 Hz"), std::string::npos) << message;
 }
 
-TEST_F(BadConfiguration, AMissingSecondCameraIsNamed) {
+class MissingCamera : public Loopback {
+ protected:
+  FakeRigAddresses addresses() const override { return {"127.0.7.1", "127.0.7.2", "MISSING-L", "MISSING-R"}; }
+};
+
+TEST_F(MissingCamera, AMissingSecondCameraIsNamed) {
   ChildProcess server = serve(addresses(), source_, "left");
   ASSERT_TRUE(server.running()) << server.output();
   auto camera = AravisStereoCamera::open(loopback_config(addresses()));
   ASSERT_FALSE(camera);
-  EXPECT_NE(camera.error().message.find("right camera 'BAD-R'"), std::string::npos) << camera.error().message;
+  EXPECT_NE(camera.error().message.find("right camera 'MISSING-R'"), std::string::npos)
+      << camera.error().message;
   EXPECT_NE(camera.error().message.find("not found"), std::string::npos) << camera.error().message;
 }
 
