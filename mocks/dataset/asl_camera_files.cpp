@@ -184,6 +184,7 @@ hal::Result<std::vector<ImageStreamEntry>> parse_image_stream_csv(std::string_vi
 }
 
 hal::Result<AslCameraSensor> parse_asl_camera_yaml(std::string_view text, std::string_view file_name) {
+  if (auto shape = check_yaml_shape(text, file_name); !shape) return tl::unexpected(shape.error());
   try {
     return parse_yaml_document(YAML::Load(std::string(text)), file_name);
   } catch (const YAML::Exception& error) {

@@ -42,6 +42,9 @@ hal::Status read_bytes(const std::filesystem::path& file, std::vector<std::uint8
 hal::Result<hal::Image> ImageFileReader::read(const std::filesystem::path& file, int expected_width,
                                               int expected_height) {
   if (auto status = read_bytes(file, bytes_); !status) return tl::unexpected(status.error());
+  // A new pixel buffer per image: imdecode into a reused buffer returns that buffer untouched, and so
+  // indistinguishable from success, when the header does not decode. (PNG decoding allocates per image
+  // anyway.)
   auto decoded = std::make_shared<cv::Mat>();
   try {
     *decoded = cv::imdecode(bytes_, cv::IMREAD_UNCHANGED);

@@ -111,7 +111,7 @@ hal::Result<hal::StereoCalibration> kitti_stereo_calibration(const KittiProjecti
   const double left_offset = projections.left[3] / projections.left[0];
   const double right_offset = projections.right[3] / projections.right[0];
   const double baseline = left_offset - right_offset;
-  if (!(baseline > 0)) {
+  if (!(baseline > 0) || !std::isfinite(baseline)) {
     return hal::make_error(hal::ErrorCode::kInvalidData,
                            std::string(file_name) + ": baseline -P1[0][3]/P1[0][0] = " +
                                std::to_string(baseline) + " m is not positive (is the right camera P1?)");

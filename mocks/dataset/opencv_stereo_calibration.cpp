@@ -139,6 +139,7 @@ hal::Result<hal::StereoCalibration> parse_storage(const cv::FileStorage& storage
 hal::Result<hal::StereoCalibration> parse_opencv_stereo_calibration(std::string_view text,
                                                                     std::string_view file_name) {
   if (text.empty()) return tl::unexpected(text_error({file_name, 0}, "empty file"));
+  if (auto shape = check_yaml_shape(text, file_name); !shape) return tl::unexpected(shape.error());
   try {
     const cv::FileStorage storage(std::string(text), cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!storage.isOpened())

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <memory>
 
 namespace ravon::mocks::dataset {
@@ -59,6 +58,44 @@ std::string quote_field(std::string_view field) {
   if (field.size() > kMaxShown) text += "...";
   text += "'";
   return text;
+}
+
+hal::Status check_yaml_shape(std::string_view text, std::string_view file_name) {
+  constexpr std::size_t kMaxBytes = 1 << 20;
+  constexpr int kMaxDepth = 32;
+  constexpr std::size_t kMaxIndent = 128;
+  if (text.size() > kMaxBytes) {
+    return tl::unexpected(text_error({file_name, 0}, "larger than 1 MiB; not a calibration file"));
+  }
+  int depth = 0;
+  std::size_t line = 1;
+  std::size_t indent = 0;
+  bool at_line_start = true;
+  for (char c : text) {
+    if (c == '\n') {
+      ++line;
+      indent = 0;
+      at_line_start = true;
+      continue;
+    }
+    if (at_line_start && c == ' ') {
+      if (++indent > kMaxIndent) {
+        return tl::unexpected(
+            text_error({file_name, line}, "indented deeper than 128 columns; refusing to parse"));
+      }
+      continue;
+    }
+    at_line_start = false;
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth) {
+        return tl::unexpected(
+            text_error({file_name, line}, "nested deeper than 32 levels; refusing to parse"));
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return {};
 }
 
 hal::Result<std::string> read_text_file(const std::filesystem::path& path) {
@@ -191,10 +228,6 @@ hal::Result<std::int64_t> parse_seconds_as_ns(std::string_view field, const Text
     if (!parsed) return tl::unexpected(parsed.error());
     seconds = *parsed;
   }
-  if (seconds > std::numeric_limits<std::int64_t>::max() / kNsPerSecond - 1) {
-    return tl::unexpected(
-        text_error(where, std::string(what) + ": " + quote_field(field) + " is out of range"));
-  }
   std::int64_t fraction_ns = 0;
   std::int64_t scale = kNsPerSecond;
   for (std::size_t i = 0; i < fraction.size() && i < 9; ++i) {
@@ -202,7 +235,11 @@ hal::Result<std::int64_t> parse_seconds_as_ns(std::string_view field, const Text
     fraction_ns += (fraction[i] - '0') * scale;
   }
   if (fraction.size() > 9 && fraction[9] >= '5') ++fraction_ns;  // round to the nearest nanosecond
-  const std::int64_t ns = seconds * kNsPerSecond + fraction_ns;
+  std::int64_t ns = 0;
+  if (__builtin_mul_overflow(seconds, kNsPerSecond, &ns) || __builtin_add_overflow(ns, fraction_ns, &ns)) {
+    return tl::unexpected(
+        text_error(where, std::string(what) + ": " + quote_field(field) + " is out of range"));
+  }
   return negative ? -ns : ns;
 }
 

@@ -362,13 +362,13 @@ void format_groundtruth_row(const hal::StampedPose& pose, std::string& out) {
 }
 
 void format_tum_row(const hal::StampedPose& pose, std::string& out) {
-  const std::int64_t ns = pose.t_ns;
-  const std::int64_t magnitude_s = (ns < 0 ? -ns : ns) / 1'000'000'000;
-  const std::int64_t fraction = (ns < 0 ? -ns : ns) % 1'000'000'000;
-  if (ns < 0) out += '-';
-  append_number(out, magnitude_s);
+  // Exact decimal seconds; unsigned so that the most negative time stamp has a magnitude too.
+  const std::uint64_t magnitude =
+      pose.t_ns < 0 ? 0 - static_cast<std::uint64_t>(pose.t_ns) : static_cast<std::uint64_t>(pose.t_ns);
+  if (pose.t_ns < 0) out += '-';
+  append_number(out, magnitude / 1'000'000'000);
   out += '.';
-  std::string digits = std::to_string(fraction);
+  const std::string digits = std::to_string(magnitude % 1'000'000'000);
   out.append(9 - digits.size(), '0');
   out += digits;
   append_pose_fields(out, pose, ' ', false);

@@ -104,6 +104,18 @@ fs::path RecordingReader::mask_file(const dataset::ImageStreamEntry& entry) cons
   return root_ / "mask0" / "data" / entry.file_name;
 }
 
+hal::Result<dataset::StereoDataset> load_stereo_source(const fs::path& folder,
+                                                       dataset::PairingPolicy pairing) {
+  const auto root = dataset::find_asl_root(folder);
+  std::error_code error;
+  if (root && fs::exists(*root / "cam0" / "stamps.csv", error)) {
+    auto reader = RecordingReader::open(*root);
+    if (!reader) return tl::unexpected(reader.error());
+    return reader->stereo(pairing);
+  }
+  return dataset::load_stereo_dataset(folder, pairing);
+}
+
 hal::Result<std::unique_ptr<RecordingStereoCamera>> open_recording_camera(const fs::path& root,
                                                                           dataset::PlaybackOptions options,
                                                                           dataset::PairingPolicy pairing) {

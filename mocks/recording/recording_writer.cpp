@@ -60,6 +60,10 @@ hal::Status RecordingWriter::open_csv(std::optional<AppendFile>& file, const fs:
 
 hal::Status RecordingWriter::write_calibration(const hal::StereoCalibration& calibration) {
   if (auto status = check_usable(); !status) return status;
+  if (cameras_[0].any) {
+    return hal::make_error(hal::ErrorCode::kConfig,
+                           root_.string() + ": the calibration cannot change once frames are recorded");
+  }
   const hal::RigidTransform body_from_right =
       dataset::compose(calibration.body_from_left, dataset::inverse(calibration.right_from_left));
   const hal::CameraIntrinsics* intrinsics[2] = {&calibration.left, &calibration.right};

@@ -105,6 +105,13 @@ TEST(AslCameraYaml, BrokenYamlNamesTheLine) {
   EXPECT_NE(sensor.error().message.find("YAML"), std::string::npos);
 }
 
+TEST(AslCameraYaml, DeepNestingIsAnErrorNotACrash) {
+  const std::string deep = "intrinsics: " + std::string(50'000, '[') + "\n";
+  auto sensor = parse_asl_camera_yaml(deep, "s.yaml");
+  ASSERT_FALSE(sensor);
+  EXPECT_NE(sensor.error().message.find("nested deeper than 32 levels"), std::string::npos);
+}
+
 TEST(ImageStreamCsv, RowsMustBeIncreasingAndPlain) {
   auto entries = parse_image_stream_csv("#timestamp [ns],filename\n5,5.png\r\n7, 7.png\n", "data.csv");
   ASSERT_TRUE(entries) << entries.error().message;

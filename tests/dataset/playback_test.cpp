@@ -1,7 +1,10 @@
 // Real-time pacing and stopping from another thread. No timed assertions: only the order of events.
 #include <gtest/gtest.h>
 
+#include <condition_variable>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 #include "mocks/dataset/playback_stereo_camera.hpp"
 #include "temp_folder.hpp"
@@ -70,6 +73,54 @@ TEST(Playback, StopWakesAWaitingReceive) {
   stopper.join();
   ASSERT_FALSE(waiting);
   EXPECT_EQ(waiting.error().code, hal::ErrorCode::kStopped);
+}
+
+// Frames handed to and dropped on a consumer thread stay intact while the camera reads on (checked under
+// TSan).
+TEST(Playback, FramesDroppedOnAnotherThreadStayIntact) {
+  testing::TempFolder temp;
+  testing::write_png(temp.path() / "a.png", testing::test_image(64, 48, 3));
+  StereoDataset dataset;
+  dataset.description = "many pairs";
+  for (std::int64_t i = 0; i < 40; ++i) {
+    PlaybackPair pair;
+    pair.left_file = pair.right_file = temp.path() / "a.png";
+    pair.left_stamps = pair.right_stamps = dataset_stamps(i);
+    pair.sequence = static_cast<std::uint64_t>(i);
+    dataset.pairs.push_back(pair);
+  }
+  PlaybackStereoCamera camera(std::move(dataset));
+  ASSERT_TRUE(camera.start());
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::vector<hal::StereoFrame> handed_over;
+  bool done = false;
+  std::uint64_t checksum = 0;
+  std::thread consumer([&] {
+    std::unique_lock lock(mutex);
+    while (!done || !handed_over.empty()) {
+      ready.wait(lock, [&] { return done || !handed_over.empty(); });
+      while (!handed_over.empty()) {
+        checksum += handed_over.back().left.image.row(47)[63];
+        handed_over.pop_back();
+      }
+    }
+  });
+  for (int i = 0; i < 40; ++i) {
+    auto frame = camera.receive(0ms);
+    ASSERT_TRUE(frame) << frame.error().message;
+    std::lock_guard lock(mutex);
+    handed_over.push_back(std::move(*frame));
+    ready.notify_one();
+  }
+  {
+    std::lock_guard lock(mutex);
+    done = true;
+    ready.notify_one();
+  }
+  consumer.join();
+  EXPECT_EQ(checksum, 40u * testing::test_image(64, 48, 3).at<std::uint8_t>(47, 63));
+  EXPECT_EQ(camera.statistics().frames, 40u);
 }
 
 TEST(Playback, ABadSpeedIsAConfigError) {

@@ -49,6 +49,9 @@ TEST(Text, SecondsBecomeExactNanoseconds) {
   EXPECT_FALSE(parse_seconds_as_ns(".", where, "t"));
   EXPECT_FALSE(parse_seconds_as_ns("nan", where, "t"));
   EXPECT_FALSE(parse_seconds_as_ns("99999999999999999999", where, "t"));
+  EXPECT_EQ(*parse_seconds_as_ns("9223372036.854775807", where, "t"), INT64_MAX);
+  EXPECT_EQ(parse_seconds_as_ns("9223372036.854775808", where, "t").error().message,
+            "t.txt:1: t: '9223372036.854775808' is out of range");
 }
 
 TEST(Text, ReadingAMissingFileGivesTheOsReason) {
@@ -59,6 +62,17 @@ TEST(Text, ReadingAMissingFileGivesTheOsReason) {
   EXPECT_NE(text.error().message.find("absent.txt: No such file or directory"), std::string::npos);
   testing::write_file(temp.path() / "present.txt", "abc\n");
   EXPECT_EQ(*read_text_file(temp.path() / "present.txt"), "abc\n");
+}
+
+TEST(Text, AbsurdlyNestedYamlIsRefusedBeforeParsing) {
+  EXPECT_TRUE(check_yaml_shape("a: [1, [2, {b: 3}]]\n  c: 4\n", "s.yaml"));
+  const std::string deep = "a: " + std::string(100'000, '[') + std::string(100'000, ']') + "\n";
+  auto nested = check_yaml_shape("x: 1\n" + deep, "s.yaml");
+  ASSERT_FALSE(nested);
+  EXPECT_EQ(nested.error().message, "s.yaml:2: nested deeper than 32 levels; refusing to parse");
+  auto indented = check_yaml_shape("a:\n" + std::string(200, ' ') + "b: 1\n", "s.yaml");
+  ASSERT_FALSE(indented);
+  EXPECT_EQ(indented.error().message, "s.yaml:2: indented deeper than 128 columns; refusing to parse");
 }
 
 }  // namespace

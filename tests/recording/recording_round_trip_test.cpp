@@ -271,6 +271,38 @@ TEST(RecordingWriterChecks, RefusesBadInputWithClearErrors) {
   EXPECT_EQ(stereo->pairs.size(), 2u);
 }
 
+TEST_F(RecordingRoundTrip, LoadStereoSourceKeepsTheOriginalStamps) {
+  auto stereo = load_stereo_source(root_);
+  ASSERT_TRUE(stereo) << stereo.error().message;
+  ASSERT_EQ(stereo->pairs.size(), frames_.size());
+  expect_same_stamps(stereo->pairs[3].right_stamps, frames_[3].right.stamps);
+  auto absent = load_stereo_source(temp_.path() / "absent");
+  ASSERT_FALSE(absent);
+  EXPECT_EQ(absent.error().code, hal::ErrorCode::kIo);
+}
+
+TEST_F(RecordingRoundTrip, TheCalibrationCannotChangeAfterTheFirstFrame) {
+  auto writer = RecordingWriter::create(temp_.path() / "second");
+  ASSERT_TRUE(writer);
+  ASSERT_TRUE(writer->write_calibration(calibration_));
+  ASSERT_TRUE(writer->write_calibration(calibration_));
+  ASSERT_TRUE(writer->write_stereo_frame(frames_[0]));
+  auto late = writer->write_calibration(calibration_);
+  ASSERT_FALSE(late);
+  EXPECT_EQ(late.error().code, hal::ErrorCode::kConfig);
+}
+
+TEST(TumRows, NegativeAndLargeTimesAreExactDecimals) {
+  std::string text;
+  format_tum_row({-1'500'000'001, {}}, text);
+  format_tum_row({9'223'372'036'000'000'007, {}}, text);
+  EXPECT_EQ(text, "-1.500000001 0 0 0 0 0 0 1\n9223372036.000000007 0 0 0 0 0 0 1\n");
+  auto poses = dataset::parse_tum_trajectory(text, "t.txt");
+  ASSERT_TRUE(poses) << poses.error().message;
+  EXPECT_EQ((*poses)[0].t_ns, -1'500'000'001);
+  EXPECT_EQ((*poses)[1].t_ns, 9'223'372'036'000'000'007);
+}
+
 TEST(RecordingReaderChecks, AbsentStreamsAndFoldersAreIoErrors) {
   TempFolder temp;
   EXPECT_EQ(RecordingReader::open(temp.path() / "none").error().code, hal::ErrorCode::kIo);

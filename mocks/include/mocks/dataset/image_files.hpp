@@ -11,7 +11,8 @@ namespace ravon::mocks::dataset {
 
 // Reads one grey image file. A missing or unreadable file gives kIo with the OS reason; a file that
 // does not decode, is not single-channel 8/16 bit, or differs from the expected size (when given,
-// non-zero) gives kInvalidData. Every message names the file. Keeps its file buffer between reads.
+// non-zero) gives kInvalidData. Every message names the file. Keeps its file buffer between reads; each
+// image gets its own pixel buffer, freed with its last hal::Image copy.
 class ImageFileReader {
  public:
   hal::Result<hal::Image> read(const std::filesystem::path& file, int expected_width = 0,

@@ -65,7 +65,8 @@ hal::Result<PairedIndices> pair_by_timestamp(const std::vector<ImageStreamEntry>
 // Stamps for a dataset image: device time and host arrival both the dataset's stamp in ns.
 hal::Stamps dataset_stamps(std::int64_t t_ns);
 
-// Loads a KITTI odometry sequence or an ASL/EuRoC folder (or a ravon recording), by what the folder holds.
+// Loads a KITTI odometry sequence or an ASL/EuRoC folder, by what the folder holds. A ravon recording
+// loads as an ASL folder with dataset stamps; recording::load_stereo_source keeps its original stamps.
 hal::Result<StereoDataset> load_stereo_dataset(const std::filesystem::path& folder,
                                                PairingPolicy pairing = PairingPolicy::kTrimUnmatchedEnds);
 

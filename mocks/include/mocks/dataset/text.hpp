@@ -55,6 +55,11 @@ hal::Result<std::uint64_t> parse_hex_uint64(std::string_view field, const TextLo
 hal::Result<std::int64_t> parse_seconds_as_ns(std::string_view field, const TextLocation& where,
                                               std::string_view what);
 
+// Refuses YAML text that a recursive parser could choke on before it is parsed: more than 1 MiB,
+// '['/'{' nested deeper than 32, or lines indented by more than 128 columns. Calibration files are far
+// smaller and flatter; this only turns absurd (fuzzed, corrupted) input into a clear error.
+hal::Status check_yaml_shape(std::string_view text, std::string_view file_name);
+
 // A quoted field for messages, shortened when long.
 std::string quote_field(std::string_view field);
 

@@ -42,6 +42,12 @@ class RecordingReader {
   std::filesystem::path root_;
 };
 
+// Any stereo source folder: a ravon recording (with its original stamps), an ASL/EuRoC folder or a
+// KITTI sequence. Use this rather than dataset::load_stereo_dataset where recordings may come in.
+hal::Result<dataset::StereoDataset> load_stereo_source(
+    const std::filesystem::path& folder,
+    dataset::PairingPolicy pairing = dataset::PairingPolicy::kTrimUnmatchedEnds);
+
 // A recording played back as a hal::StereoCamera, with the original device and host stamps.
 using RecordingStereoCamera = dataset::PlaybackStereoCamera;
 

@@ -33,7 +33,7 @@ class RecordingWriter {
   // `root` must be absent or empty (kConfig otherwise: recordings are never mixed).
   static hal::Result<RecordingWriter> create(const std::filesystem::path& root);
 
-  // Writes cam0/sensor.yaml and cam1/sensor.yaml; required once before the first stereo frame.
+  // Writes cam0/sensor.yaml and cam1/sensor.yaml; required before the first stereo frame, refused after it.
   hal::Status write_calibration(const hal::StereoCalibration& calibration);
   // Both images are named by recording_time_ns(left stamps), which must increase from pair to pair;
   // the images must be Mono8 or Mono16 with the calibration's size.
