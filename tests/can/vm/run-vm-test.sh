@@ -77,7 +77,7 @@ trap 'rm -rf "$root"' EXIT
 mkdir -p "$root"/{bin,dev,proc,sys,tmp,modules}
 cp "$busybox" "$root/bin/busybox"
 cp "$kernel_dir"/modules/*.ko "$root/modules/"
-cp "$test_binary" "$root/test"
+strip -o "$root/test" "$test_binary" 2>/dev/null || cp "$test_binary" "$root/test"
 printf '%q ' "$@" > "$root/test-args"
 cat > "$root/init" <<'INIT'
 #!/bin/busybox sh
@@ -89,6 +89,7 @@ for module in can can-raw can-dev vcan; do insmod /modules/$module.ko || echo "i
 ip link add dev vcan0 type vcan && ip link set vcan0 mtu 72 && ip link set vcan0 up
 ip link add dev vcan1 type vcan && ip link set vcan1 mtu 16 && ip link set vcan1 up
 ip link set lo up
+echo "VM kernel up and vcan ready after $(cut -d' ' -f1 /proc/uptime) s of guest time"
 eval "/test $(cat /test-args)"
 echo "RAVON_VM_RESULT=$?"
 poweroff -f
@@ -101,7 +102,7 @@ start_ms=$(( $(date +%s%N) / 1000000 ))
 log=$(mktemp "$work_dir/console.XXXXXX")
 trap 'rm -rf "$root" "$root.cpio" "$log"' EXIT
 set +e
-timeout 120 qemu-system-x86_64 -accel tcg -m 512 -smp 1 -nodefaults -nographic -no-reboot \
+timeout 120 qemu-system-x86_64 -accel tcg -m 256 -smp 1 -nodefaults -nographic -no-reboot \
   -bios "$qboot" -kernel "$kernel_dir/vmlinux" -initrd "$root.cpio" \
   -append "console=ttyS0 quiet panic=-1" -serial stdio </dev/null 2>&1 | tee "$log"
 qemu_status=${PIPESTATUS[0]}
