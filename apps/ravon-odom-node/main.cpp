@@ -15,6 +15,7 @@
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/dds/host_clock.hpp"
 #include "drivers/dds/odometry_publisher.hpp"
+#include "drivers/dds/vo_publisher.hpp"
 #include "mock_dsp.hpp"
 #include "synthetic_source.hpp"
 
@@ -25,6 +26,7 @@ using drivers::dds::host_now;
 
 struct Options {
   drivers::dds::OdometryPublisherConfig publisher;
+  std::string time_health_topic{drivers::dds::kTimeHealthTopic};
   std::string source = "synthetic";
   odom_node::SyntheticDriveConfig drive;
   double rate_hz = 100;
@@ -71,12 +73,6 @@ hal::Result<Source> make_source(const Options& options) {
   return made;
 }
 
-template <typename Message>
-hal::Result<drivers::dds::Writer<Message>> status_writer(const drivers::dds::Participant& participant,
-                                                         const drivers::dds::Topic<Message>& topic) {
-  return drivers::dds::Writer<Message>::create(participant, topic, drivers::dds::QosProfile::kStatus);
-}
-
 int run(const Options& options, const sigset_t& signals) {
   if (!options.dds_config.empty()) setenv("CYCLONEDDS_URI", ("file://" + options.dds_config).c_str(), 1);
   auto participant = drivers::dds::Participant::create();
@@ -89,12 +85,9 @@ int run(const Options& options, const sigset_t& signals) {
     spdlog::error("cannot publish odometry: {}", publisher.error().message);
     return 1;
   }
-  auto health_topic = drivers::dds::Topic<drivers::dds::TimeHealthMsg>::create(
-      *participant, "rt" + std::string(drivers::dds::kTimeHealthTopic));
-  auto health_writer =
-      health_topic ? status_writer(*participant, *health_topic) : tl::unexpected(health_topic.error());
-  if (!health_writer) {
-    spdlog::error("cannot publish time health: {}", health_writer.error().message);
+  auto health_publisher = drivers::dds::TimeHealthPublisher::create(*participant, options.time_health_topic);
+  if (!health_publisher) {
+    spdlog::error("cannot publish time health: {}", health_publisher.error().message);
     return 1;
   }
   auto source = make_source(options);
@@ -128,10 +121,7 @@ int run(const Options& options, const sigset_t& signals) {
     if (options.duration_s > 0 && static_cast<double>(now.ns - start.ns) * 1e-9 > options.duration_s) break;
     if (now.ns >= next_health_ns) {
       next_health_ns += kHealthPeriodNs;
-      drivers::dds::TimeHealthMsg message{};
-      const drivers::dds::TimeHealth health = source->source->time_health(hal::SystemTime{now.ns});
-      drivers::dds::to_ros_time_health(health, message);
-      if (auto sent = health_writer->write(message); !sent)
+      if (auto sent = health_publisher->publish(source->source->time_health(hal::SystemTime{now.ns})); !sent)
         spdlog::warn("time health: {}", sent.error().message);
     }
     auto sample = source->source->next(std::chrono::milliseconds(100));
@@ -166,6 +156,8 @@ int main(int argc, char** argv) {
       "Publishes wheel odometry (nav_msgs/Odometry, best-effort) over Cyclone DDS with ROS 2 naming: "
       "topic /odom is the DDS topic rt/odom. Ctrl-C stops it."};
   app.add_option("--topic", options.publisher.topic, "ROS 2 topic name of the odometry")
+      ->capture_default_str();
+  app.add_option("--time-health-topic", options.time_health_topic, "ROS 2 topic name of the clock's health")
       ->capture_default_str();
   app.add_option("--frame", options.publisher.frames.frame, "header.frame_id")->capture_default_str();
   app.add_option("--child-frame", options.publisher.frames.child, "child_frame_id")->capture_default_str();

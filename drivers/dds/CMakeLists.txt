@@ -27,5 +27,6 @@ ravon_add_library(NAME dds FOLDER ${CMAKE_CURRENT_SOURCE_DIR} SOURCES
   src/status_conversion.cpp
   src/stream_gap_detector.cpp
   src/odometry_publisher.cpp
-  src/odometry_subscriber.cpp)
+  src/odometry_subscriber.cpp
+  src/vo_publisher.cpp)
 target_link_libraries(ravon_dds PUBLIC ravon::hal ravon_dds_idl CycloneDDS::ddsc)

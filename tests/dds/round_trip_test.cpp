@@ -11,6 +11,7 @@
 #include "drivers/dds/quaternion.hpp"
 #include "drivers/dds/status_conversion.hpp"
 #include "drivers/dds/vo_pose_conversion.hpp"
+#include "drivers/dds/vo_publisher.hpp"
 #include "loopback.hpp"
 #include "odometry_collector.hpp"
 
@@ -176,6 +177,37 @@ TEST_F(RoundTrip, TimeHealthReachesAReaderThatJoinsLate) {
     EXPECT_EQ(back->outliers, 12u);
     EXPECT_EQ(back->resets, 1u);
     EXPECT_EQ(back->clock_steps, 2u);
+  });
+}
+
+TEST_F(RoundTrip, VoPublisherWritesPosesAndStatusOnTheirTopics) {
+  const VoPublisherConfig config{
+      private_topic("/vo/odom"), private_topic("/vo/status"), {"vo_odom", "base_link"}};
+  auto publisher = VoPublisher::create(*participant, config);
+  ASSERT_TRUE(publisher) << publisher.error().message;
+  const auto pose_topic = topic<OdometryMsg>("/vo/odom");
+  const auto status_topic = topic<VoStatusMsg>("/vo/status");
+  auto poses = Reader<OdometryMsg>::create(*participant, pose_topic, QosProfile::kStream).value();
+  auto statuses = Reader<VoStatusMsg>::create(*participant, status_topic, QosProfile::kStatus).value();
+  ASSERT_TRUE(poses.wait_for_writers(1, 5s));
+  ASSERT_TRUE(statuses.wait_for_writers(1, 5s));
+
+  VoPose pose;
+  pose.stamp = hal::SystemTime{77'000'000'000};
+  pose.world_from_body.translation = {4, 5, 6};
+  pose.covariance[0] = 0.5;
+  ASSERT_TRUE(publisher->publish(pose));
+  ASSERT_TRUE(publisher->publish(VoStatus{pose.stamp, 100, 10, 80, VoHealth::kOk}));
+  receive_one(poses, [&](const OdometryMsg& got) {
+    EXPECT_STREQ(got.header.frame_id, "vo_odom");
+    EXPECT_STREQ(got.child_frame_id, "base_link");
+    EXPECT_EQ(got.pose.pose.position.z, 6);
+    EXPECT_EQ(got.pose.covariance[0], 0.5);
+    EXPECT_EQ(got.twist.covariance[0], -1) << "the VO gives no velocity";
+  });
+  receive_one(statuses, [&](const VoStatusMsg& got) {
+    EXPECT_EQ(got.inliers, 80u);
+    EXPECT_FLOAT_EQ(got.wrong_flow_share, 0.1f);
   });
 }
 

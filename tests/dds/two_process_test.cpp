@@ -12,6 +12,7 @@
 
 #include "child_process.hpp"
 #include "drivers/dds/odometry_subscriber.hpp"
+#include "drivers/dds/status_conversion.hpp"
 #include "loopback.hpp"
 #include "odometry_collector.hpp"
 
@@ -145,11 +146,28 @@ TEST(TwoProcesses, NodeOnAMockDspPublishesWhatTheDecoderAndKinematicsMake) {
 
   constexpr double kRate = 100;
   constexpr double kLineSpeed = 1.0;
-  ChildProcess node({RAVON_ODOM_NODE, "--source", "mock-can", "--topic", config.topic, "--drive", "line",
-                     "--speed", std::to_string(kLineSpeed), "--rate", std::to_string(kRate)});
+  const std::string health_topic = dds_testing::private_topic("/time_health");
+  auto health_topic_entity = Topic<TimeHealthMsg>::create(*participant, dds_topic_name(health_topic).value());
+  ASSERT_TRUE(health_topic_entity);
+  auto health = Reader<TimeHealthMsg>::create(*participant, *health_topic_entity, QosProfile::kStatus);
+  ASSERT_TRUE(health);
+  ChildProcess node({RAVON_ODOM_NODE, "--source", "mock-can", "--topic", config.topic, "--time-health-topic",
+                     health_topic, "--drive", "line", "--speed", std::to_string(kLineSpeed), "--rate",
+                     std::to_string(kRate)});
   ASSERT_TRUE(collected.wait_for([](const auto& s, const auto&) { return s.size() >= 150; }, 30s))
       << "received " << collected.sample_count();
   EXPECT_EQ(node.stop(), 0);
+  // The node says that the DSP clock is not mapped yet: its stamps are host arrival times.
+  std::size_t health_samples = 0;
+  auto taken = health->take([&](const TimeHealthMsg& message, const dds_sample_info_t&) {
+    const auto state = time_health_from_ros(message);
+    ASSERT_TRUE(state) << state.error().message;
+    EXPECT_EQ(state->clock, "dsp");
+    EXPECT_FALSE(state->ready);
+    ++health_samples;
+  });
+  ASSERT_TRUE(taken);
+  EXPECT_GE(health_samples, 1u);
 
   const auto received = collected.samples();
   ASSERT_TRUE(collected.gaps().empty()) << to_string(collected.gaps()[0].cause);

@@ -1,5 +1,6 @@
 #include "drivers/dds/odometry_subscriber.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "drivers/dds/host_clock.hpp"

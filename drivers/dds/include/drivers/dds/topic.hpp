@@ -87,10 +87,10 @@ class Reader {
       std::array<dds_sample_info_t, kTakeBatch> infos{};
       const dds_return_t n = dds_take(entity_.get(), samples.data(), infos.data(), kTakeBatch, kTakeBatch);
       if (n < 0) return tl::unexpected(check(n, "dds_take").error());
-      for (dds_return_t i = 0; i < n; ++i) {
-        if (infos[static_cast<std::size_t>(i)].valid_data) {
-          on_sample(*static_cast<const Message*>(samples[static_cast<std::size_t>(i)]),
-                    infos[static_cast<std::size_t>(i)]);
+      const auto count = static_cast<std::size_t>(n);
+      for (std::size_t i = 0; i < count; ++i) {
+        if (infos[i].valid_data) {
+          on_sample(*static_cast<const Message*>(samples[i]), infos[i]);
           ++taken;
         }
       }
