@@ -22,13 +22,14 @@ hal::CanFrame blank_frame(std::uint32_t id) {
 
 void seal(hal::CanFrame& frame, std::uint8_t counter) {
   write_bits(frame.data.data(), kCounterStartBit, 8, counter);
-  frame.data[7] = checksum(frame.id, frame.data.data());
+  write_bits(frame.data.data(), kChecksumStartBit, 8, checksum(frame.id, frame.data.data()));
 }
 
 tl::expected<std::uint8_t, Rejection> check(const hal::CanFrame& frame) {
   if (frame.extended || frame.remote || frame.fd) return tl::unexpected(Rejection::kWrongFormat);
   if (frame.length != kFrameLength) return tl::unexpected(Rejection::kWrongLength);
-  if (checksum(frame.id, frame.data.data()) != frame.data[7]) return tl::unexpected(Rejection::kBadChecksum);
+  if (checksum(frame.id, frame.data.data()) != read_bits(frame.data.data(), kChecksumStartBit, 8))
+    return tl::unexpected(Rejection::kBadChecksum);
   return static_cast<std::uint8_t>(read_bits(frame.data.data(), kCounterStartBit, 8));
 }
 
