@@ -51,7 +51,7 @@ inline std::vector<std::string> source_arguments(const fake_stereo::SourceOption
           {"--fps", std::to_string(source.synthetic.rate_hz)}}) {
       args.insert(args.end(), extra.begin(), extra.end());
     }
-  } else {
+  } else if (!source.path.empty()) {
     args.insert(args.end(), {"--path", source.path});
   }
   return args;

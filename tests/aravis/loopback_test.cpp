@@ -19,13 +19,14 @@ class Loopback : public ::testing::Test {
   void SetUp() override {
     if (auto why = loopback_unavailable(addresses()))
       GTEST_SKIP() << "no loopback addresses for fake cameras: " << *why;
-    source_ = test_source();
+    source_ = source();
     auto library = fake_stereo::load_library(source_);
     ASSERT_TRUE(library) << library.error().message;
     library_ = std::move(*library);
   }
 
   virtual FakeRigAddresses addresses() const = 0;
+  virtual fake_stereo::SourceOptions source() const { return test_source(); }
 
   // The source frame a received image carries, checked byte for byte against the source within `roi`.
   ::testing::AssertionResult identical_to_source(const hal::CameraFrame& frame, bool right,
@@ -91,6 +92,32 @@ TEST_F(ByteIdentical, DeliversPairsIdenticalToTheSourceWithMonotonicPairedStamps
   const RigStatistics statistics = (*camera)->rig_statistics();
   EXPECT_GE(statistics.pairing.pairs, static_cast<std::uint64_t>(kPairs));
   EXPECT_GE(statistics.left.completed, static_cast<std::uint64_t>(kPairs));
+  (*camera)->stop();
+}
+
+class SimulatedWorld : public Loopback {
+ protected:
+  FakeRigAddresses addresses() const override { return {"127.0.8.1", "127.0.8.2", "SIM-L", "SIM-R"}; }
+  fake_stereo::SourceOptions source() const override {
+    fake_stereo::SourceOptions sim;
+    sim.kind = "sim";
+    sim.max_frames = 12;
+    return sim;
+  }
+};
+
+TEST_F(SimulatedWorld, ServesTheRenderedPairsByteIdentical) {
+  ChildProcess server = serve(addresses(), source_, "both", {"--sim-scenario", source_.sim_scenario});
+  ASSERT_TRUE(server.running()) << server.output();
+  auto camera = AravisStereoCamera::open(loopback_config(addresses()));
+  ASSERT_TRUE(camera) << camera.error().message;
+  ASSERT_TRUE((*camera)->start());
+  for (int i = 0; i < 8; ++i) {
+    auto pair = (*camera)->receive(5s);
+    ASSERT_TRUE(pair) << "pair " << i << ": " << pair.error().message;
+    EXPECT_TRUE(identical_to_source(pair->left, false, full_frame())) << "pair " << i << " left";
+    EXPECT_TRUE(identical_to_source(pair->right, true, full_frame())) << "pair " << i << " right";
+  }
   (*camera)->stop();
 }
 

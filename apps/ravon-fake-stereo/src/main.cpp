@@ -1,6 +1,6 @@
 // ravon-fake-stereo: the bench's camera pair. Two GigE Vision cameras (Aravis's fake GigE camera), one
-// per address, sending the images of a dataset folder (KITTI or ASL layout), a ravon recording, or
-// synthetic pairs, stamped with the source's own times.
+// per address, sending the images of a dataset folder (KITTI or ASL layout), a ravon recording, the
+// simulated world or synthetic pairs, stamped with the source's own times.
 //
 // Loopback (the bench and the tests): each camera needs an address of its own on an interface. By default
 // the left one is 127.0.0.1 and the right one 127.0.0.2; the program adds 127.0.0.2 to lo when it runs as
@@ -42,9 +42,14 @@ int main(int argc, char** argv) {
   double lost_per_thousand = 0;
   std::string cameras = "both";
   double duration_s = 0;
-  app.add_option("--source", source.kind, "Image source: synthetic, dataset (KITTI or ASL folder), recording")
-      ->check(CLI::IsMember({"synthetic", "dataset", "recording"}));
+  app.add_option("--source", source.kind,
+                 "Image source: synthetic, dataset (KITTI or ASL folder), recording (ravon ASL recording), "
+                 "sim (the simulated world)")
+      ->check(CLI::IsMember({"synthetic", "dataset", "recording", "sim"}));
   app.add_option("--path", source.path, "Folder of the dataset or recording");
+  app.add_option("--sim-scenario", source.sim_scenario,
+                 "Simulated world's scenario: track20, loop, stop, slip");
+  app.add_option("--sim-seed", source.sim_seed, "Simulated world's random seed");
   app.add_option("--first-frame", source.first_frame, "First source pair to serve (start)");
   app.add_option("--max-frames", source.max_frames, "Pairs to serve from the first on (stop); they repeat");
   app.add_option("--synthetic-width", source.synthetic.width, "Synthetic image width");

@@ -8,8 +8,10 @@
 namespace ravon::fake_stereo {
 
 struct SourceOptions {
-  std::string kind = "synthetic";  // synthetic, dataset, recording
+  std::string kind = "synthetic";  // synthetic, dataset, recording, sim
   std::string path;                // dataset or recording folder
+  std::string sim_scenario = "track20";
+  std::uint64_t sim_seed = 1;
   std::size_t first_frame = 0;
   std::size_t max_frames = 200;
   SyntheticOptions synthetic;
