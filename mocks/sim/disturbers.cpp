@@ -88,10 +88,12 @@ Disturbers::Disturbers(std::uint64_t seed, const DisturberConfig& config, const 
     };
     Mesh mesh;
     switch (spec.kind) {
-      case DisturberKind::kWalker:
-        mesh = walker_mesh(tile_material(i % 2 == 0 ? AtlasTile::kClothing0 : AtlasTile::kClothing1),
-                           tile_material(AtlasTile::kRock1));
+      case DisturberKind::kWalker: {
+        const Material clothing = tile_material(i % 2 == 0 ? AtlasTile::kClothing0 : AtlasTile::kClothing1);
+        const Material skin = tile_material(AtlasTile::kRock1);
+        mesh = walker_mesh(clothing, skin);
         break;
+      }
       case DisturberKind::kVehicle:
         mesh = vehicle_mesh(tile_material(AtlasTile::kVehicle));
         break;

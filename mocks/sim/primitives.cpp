@@ -66,7 +66,8 @@ Mesh make_blob(const Eigen::Vector3d& radii, double lumpiness, const Material& m
   // Lumps: a few random directions pushing the surface out or in.
   std::array<std::pair<Eigen::Vector3d, double>, 6> lumps;
   for (auto& [direction, strength] : lumps) {
-    direction = Eigen::Vector3d(rng.normal(1), rng.normal(1), rng.normal(1)).normalized();
+    for (int axis = 0; axis < 3; ++axis) direction[axis] = rng.normal(1);
+    direction.normalize();
     strength = rng.uniform(-lumpiness, lumpiness);
   }
   Mesh mesh;

@@ -114,30 +114,38 @@ Mesh make_object(int kind, const Terrain& terrain, const Eigen::Vector2d& p, int
   switch (kind) {
     case 0: {  // rock
       const double r = rng.uniform(0.25, 1.4);
-      const Eigen::Vector3d radii(r * rng.uniform(0.7, 1.3), r * rng.uniform(0.7, 1.3),
-                                  r * rng.uniform(0.4, 0.9));
+      // One draw per statement: the order of evaluation inside an argument list is unspecified.
+      Eigen::Vector3d radii;
+      radii.x() = r * rng.uniform(0.7, 1.3);
+      radii.y() = r * rng.uniform(0.7, 1.3);
+      radii.z() = r * rng.uniform(0.4, 0.9);
       const auto tile = static_cast<AtlasTile>(static_cast<int>(AtlasTile::kRock0) + rng.integer(0, 2));
-      return placed(make_blob(radii, 0.35, material(tile, atlas_size, rng), rng),
-                    ground_pose(terrain, p, 0.3 * radii.z(), yaw));
+      const Material surface = material(tile, atlas_size, rng);
+      return placed(make_blob(radii, 0.35, surface, rng), ground_pose(terrain, p, 0.3 * radii.z(), yaw));
     }
     case 1: {  // tree: trunk and crown
       const double height = rng.uniform(2.5, 6.0);
       const double crown = rng.uniform(1.2, 2.8);
       const auto bark = static_cast<AtlasTile>(static_cast<int>(AtlasTile::kBark0) + rng.integer(0, 1));
       const auto leaves = static_cast<AtlasTile>(static_cast<int>(AtlasTile::kFoliage0) + rng.integer(0, 2));
-      Mesh tree = make_cylinder(rng.uniform(0.12, 0.3), height, material(bark, atlas_size, rng));
+      const double trunk_radius = rng.uniform(0.12, 0.3);
+      const Material bark_surface = material(bark, atlas_size, rng);
+      Mesh tree = make_cylinder(trunk_radius, height, bark_surface);
+      const double crown_height = crown * rng.uniform(0.8, 1.3);
+      const Material leaf_surface = material(leaves, atlas_size, rng);
       Eigen::Isometry3d crown_pose = Eigen::Isometry3d::Identity();
       crown_pose.translation() = Eigen::Vector3d(0, 0, height + 0.5 * crown);
-      tree.append(placed(make_blob(Eigen::Vector3d(crown, crown, crown * rng.uniform(0.8, 1.3)), 0.3,
-                                   material(leaves, atlas_size, rng), rng),
-                         crown_pose));
+      tree.append(
+          placed(make_blob(Eigen::Vector3d(crown, crown, crown_height), 0.3, leaf_surface, rng), crown_pose));
       return placed(std::move(tree), ground_pose(terrain, p, 0.1, yaw));
     }
     case 2: {  // bush
       const double r = rng.uniform(0.4, 1.3);
       const auto leaves = static_cast<AtlasTile>(static_cast<int>(AtlasTile::kFoliage0) + rng.integer(0, 2));
-      return placed(make_blob(Eigen::Vector3d(r, r * rng.uniform(0.7, 1.2), r * rng.uniform(0.5, 0.9)), 0.4,
-                              material(leaves, atlas_size, rng), rng),
+      const double width = r * rng.uniform(0.7, 1.2);
+      const double height = r * rng.uniform(0.5, 0.9);
+      const Material surface = material(leaves, atlas_size, rng);
+      return placed(make_blob(Eigen::Vector3d(r, width, height), 0.4, surface, rng),
                     ground_pose(terrain, p, 0.2 * r, yaw));
     }
     default: {  // wall
@@ -186,7 +194,9 @@ StaticScene build_static_scene(std::uint64_t seed, const SceneConfig& config, co
   for (const Density& density : {kNear, kFar}) {
     const int tries = static_cast<int>(area_m2 * density.per_100_m2 / 100.0 * 4.0);
     for (int i = 0; i < tries; ++i) {
-      const Eigen::Vector2d p(rng.uniform(area.x0, area.x1), rng.uniform(area.y0, area.y1));
+      Eigen::Vector2d p;
+      p.x() = rng.uniform(area.x0, area.x1);
+      p.y() = rng.uniform(area.y0, area.y1);
       const int kind = rng.integer(0, 19);  // 40% rocks, 20% trees, 35% bushes, 5% walls
       const double distance = distance_to_path(path, p);
       // Thin out uniformly drawn candidates to the wanted density for this band.

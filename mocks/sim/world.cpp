@@ -144,6 +144,19 @@ Eigen::Isometry3d SimWorld::world_from_left_at(std::int64_t true_ns) const {
   return trajectory_.at(true_ns).world_from_vehicle * vehicle_from_left_;
 }
 
+std::vector<hal::StampedPose> SimWorld::left_camera_trajectory() const {
+  std::vector<hal::StampedPose> poses;
+  for (std::int64_t t : frame_true_ns_) poses.push_back({t, to_rigid_transform(world_from_left_at(t))});
+  return poses;
+}
+
+std::vector<hal::StampedPose> SimWorld::vehicle_trajectory() const {
+  std::vector<hal::StampedPose> poses;
+  for (std::int64_t t : frame_true_ns_)
+    poses.push_back({t, to_rigid_transform(trajectory_.at(t).world_from_vehicle)});
+  return poses;
+}
+
 void SimWorld::rewind() {
   next_index_ = 0;
   internals_->disturbers->reset();

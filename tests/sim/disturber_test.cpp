@@ -82,6 +82,11 @@ TEST(SimFlowTruth, PredictedMotionAgreesWithTheNextFramesDepth) {
   auto previous = world.next_frame();
   auto current = world.next_frame();
   ASSERT_TRUE(previous && current);
+  // The exported trajectory holds the same left-camera pose.
+  const hal::StampedPose exported = world.left_camera_trajectory()[current->truth.index];
+  EXPECT_EQ(exported.t_ns, current->truth.true_ns);
+  EXPECT_DOUBLE_EQ(exported.pose.translation[0], current->truth.world_from_left.translation().x());
+  EXPECT_DOUBLE_EQ(exported.pose.rotation[5], current->truth.world_from_left.linear()(1, 2));
   std::vector<double> static_errors, moving_errors;
   int moving_wrong_flow = 0, moving_pixels = 0;
   for (int v = 2; v < k.height - 2; v += 2) {

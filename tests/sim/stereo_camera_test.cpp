@@ -50,22 +50,23 @@ TEST(SimStereoCamera, DeliversTheWholeScenarioThenEndOfStream) {
 }
 
 TEST(SimStereoCamera, PacedPlaybackWaitsForEachFramesArrival) {
-  auto world = make_world(10);
+  auto world = make_world(1);
   ASSERT_TRUE(world);
   SimStereoCamera camera(world, Playback::kPaced);
+  const auto started = std::chrono::steady_clock::now();
   ASSERT_TRUE(camera.start());
-  ASSERT_TRUE(camera.receive(milliseconds(1000)));
-  // The next frame is due about 100 ms later: a 1 ms wait times out.
+  ASSERT_TRUE(camera.receive(milliseconds(3000)));
+  // The next frame is due about a second after the start: a 1 ms wait times out.
   auto too_soon = camera.receive(milliseconds(1));
   ASSERT_FALSE(too_soon);
   EXPECT_EQ(too_soon.error().code, hal::ErrorCode::kTimeout);
-  const auto begin = std::chrono::steady_clock::now();
-  ASSERT_TRUE(camera.receive(milliseconds(1000)));
-  ASSERT_TRUE(camera.receive(milliseconds(1000)));
-  const auto waited = std::chrono::steady_clock::now() - begin;
+  ASSERT_TRUE(camera.receive(milliseconds(3000)));
+  ASSERT_TRUE(camera.receive(milliseconds(3000)));
+  // Frame 2 cannot come before its arrival stamp's distance from frame 0's, counted from start().
+  const auto waited = std::chrono::steady_clock::now() - started;
   const std::int64_t spacing =
       world->frame_stamps(2).host_arrival.ns - world->frame_stamps(0).host_arrival.ns;
-  EXPECT_GE(std::chrono::duration_cast<std::chrono::nanoseconds>(waited).count(), spacing - 20'000'000);
+  EXPECT_GE(std::chrono::duration_cast<std::chrono::nanoseconds>(waited).count(), spacing);
 }
 
 TEST(SimStereoCamera, StopWakesAWaitingReceive) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "hal/calibration.hpp"
+#include "hal/geometry.hpp"
 #include "hal/result.hpp"
 #include "hal/stereo_frame.hpp"
 #include "mocks/sim/clocks.hpp"
@@ -71,6 +72,9 @@ class SimWorld {
   const hal::Stamps& frame_stamps(std::size_t index) const { return frame_stamps_[index]; }
   // The left camera's true pose at any true time.
   Eigen::Isometry3d world_from_left_at(std::int64_t true_ns) const;
+  // Ground-truth trajectories, one pose per camera frame, stamped by true time (StampedPose::t_ns).
+  std::vector<hal::StampedPose> left_camera_trajectory() const;
+  std::vector<hal::StampedPose> vehicle_trajectory() const;
 
   // Renders the next frame; kEndOfStream after the last one.
   hal::Result<SimFrame> next_frame();
