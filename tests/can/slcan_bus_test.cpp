@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include "drivers/can/dsp_decoder.hpp"
+#include "drivers/can/dsp_protocol.hpp"
 #include "drivers/can/file_descriptor.hpp"
 
 using namespace std::chrono_literals;
@@ -176,6 +178,30 @@ TEST_F(SlcanOverPty, ReportsTheAdapterVanishing) {
   const auto still = bus_.receive(10ms);
   ASSERT_FALSE(still);
   EXPECT_EQ(still.error().code, ravon::hal::ErrorCode::kDisconnected);
+}
+
+TEST_F(SlcanOverPty, CarriesDspSamplesToTheDecoder) {
+  std::string lines;
+  for (std::uint32_t i = 0; i < 20; ++i) {
+    ravon::hal::WheelSample sample;
+    sample.sequence = i;
+    sample.ticks = {5 * i, 5 * i, 6 * i, 6 * i};
+    sample.stamps.device = {.ticks = 10'000ULL * i + 3, .ticks_per_second = 1'000'000, .counter_bits = 32};
+    for (const auto& frame : ravon::drivers::can::dsp::encode_sample(sample)) {
+      lines += *ravon::drivers::can::slcan::format_frame(frame);
+    }
+  }
+  adapter_.write(lines);
+  ravon::drivers::can::DspDecoder decoder;
+  std::vector<ravon::hal::WheelSample> samples;
+  while (samples.size() < 20) {
+    const auto frame = bus_.receive(1s);
+    ASSERT_TRUE(frame) << frame.error().message;
+    if (const auto result = decoder.push(*frame); result.sample) samples.push_back(*result.sample);
+  }
+  EXPECT_EQ(samples.back().ticks[2], 6 * 19);
+  EXPECT_EQ(samples.back().stamps.device.ticks, 10'000U * 19 + 3);
+  EXPECT_EQ(decoder.statistics().rejected_total(), 0U);
 }
 
 TEST(SlcanBus, RefusesABitrateSlcanCannotSet) {
