@@ -8,5 +8,6 @@ ravon_add_library(NAME timesync SOURCES
   src/frame_pairer.cpp
   src/chrony_tracking.cpp
   src/chrony_monitor.cpp
+  src/system_clock.cpp
   src/system_clock_step_detector.cpp)
 target_link_libraries(ravon_timesync PUBLIC ravon::hal)

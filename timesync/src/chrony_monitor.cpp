@@ -12,7 +12,7 @@
 #include <cstring>
 #include <vector>
 
-#include "timesync/frame_pairer.hpp"
+#include "timesync/system_clock.hpp"
 
 extern char** environ;
 

@@ -3,7 +3,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 
 namespace ravon::timesync {
 namespace {
@@ -14,11 +13,8 @@ constexpr std::array<const char*, 14> kFieldNames{
     "root delay",  "root dispersion", "update interval", "leap status"};
 
 bool parse_double(std::string_view text, double& out) {
-  // std::from_chars for double is in libstdc++ 12, but keep strtod's acceptance of chronyc's formats.
-  std::string copy(text);
-  char* end = nullptr;
-  out = std::strtod(copy.c_str(), &end);
-  return !copy.empty() && end == copy.c_str() + copy.size() && std::isfinite(out);
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return error == std::errc() && end == text.data() + text.size() && std::isfinite(out);
 }
 
 }  // namespace

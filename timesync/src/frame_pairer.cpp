@@ -26,12 +26,6 @@ std::uint32_t failure_flag(LookupStatus status) {
 
 }  // namespace
 
-hal::SystemTime system_now() {
-  return hal::SystemTime{std::chrono::duration_cast<std::chrono::nanoseconds>(
-                             std::chrono::system_clock::now().time_since_epoch())
-                             .count()};
-}
-
 FramePairer::FramePairer(const OdometryHistory& history, const FramePairerConfig& config)
     : history_(history), config_(config) {}
 

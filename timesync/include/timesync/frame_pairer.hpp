@@ -14,6 +14,7 @@
 #include "hal/time.hpp"
 #include "timesync/odometry_history.hpp"
 #include "timesync/se2.hpp"
+#include "timesync/system_clock.hpp"
 
 namespace ravon::timesync {
 
@@ -87,7 +88,5 @@ class FramePairer {
   std::optional<hal::OdometrySample> previous_pose_;
   PairingStatistics statistics_;
 };
-
-hal::SystemTime system_now();
 
 }  // namespace ravon::timesync
