@@ -88,8 +88,8 @@ TEST(AravisFakeCameraStamps, MapOntoSystemTime) {
     mapped_offsets.push_back(f.mapped_ns - f.device_ns);
     arrival_offsets.push_back(f.arrival_ns - f.device_ns);
   }
-  EXPECT_LT(spread(mapped_offsets), 200'000) << "arrival scatter " << spread(arrival_offsets) << " ns";
-  EXPECT_LT(spread(mapped_offsets), spread(arrival_offsets));
+  EXPECT_LT(spread(mapped_offsets), 500'000) << "arrival scatter " << spread(arrival_offsets) << " ns";
+  EXPECT_LT(spread(mapped_offsets), spread(arrival_offsets) / 2);
 }
 
 }  // namespace

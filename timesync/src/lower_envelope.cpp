@@ -55,7 +55,17 @@ void LowerEnvelope::add(std::int64_t x, std::int64_t y) {
 void LowerEnvelope::refit() {
   const bool hold = slope_known_ && span_ns() < config_.min_hull_span_ns;
   slope_from_hull_ = !hold && count_ >= 2 && fit_hull();
-  if (!slope_from_hull_) fit_held_slope(slope_known_ ? held_slope_ : 0.0);
+  if (!slope_from_hull_) {
+    fit_held_slope(slope_known_ ? held_slope_ : 0.0);
+    if (config_.estimate == EnvelopeEstimate::kPosteriorMean && count_ > 1) {
+      // With the slope fixed, the offset's posterior is the lowest point minus an exponential of mean
+      // (mean delay) / n.
+      double height_sum = 0;
+      for (std::size_t i = 0; i < count_; ++i) height_sum += static_cast<double>(at(i).y) - evaluate(at(i).x);
+      const double n = static_cast<double>(count_);
+      line_y_ -= height_sum / ((n - 1.0) * n);
+    }
+  }
   if (slope_from_hull_ && span_ns() >= config_.min_hull_span_ns) {
     // A skew from a long enough hull is held over a later re-initialisation.
     held_slope_ = slope_;

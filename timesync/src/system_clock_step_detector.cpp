@@ -2,6 +2,8 @@
 
 #include <time.h>
 
+#include <limits>
+
 namespace ravon::timesync {
 namespace {
 
@@ -28,12 +30,23 @@ std::optional<std::int64_t> SystemClockStepDetector::observe(std::int64_t realti
 }
 
 std::optional<std::int64_t> SystemClockStepDetector::check() {
-  // Realtime read between two monotonic reads, against their midpoint, to keep preemption out of the
-  // distance.
-  const std::int64_t before = read_ns(CLOCK_MONOTONIC);
-  const std::int64_t realtime = read_ns(CLOCK_REALTIME);
-  const std::int64_t after = read_ns(CLOCK_MONOTONIC);
-  return observe(realtime, before + (after - before) / 2);
+  // Realtime read between two monotonic reads, against their midpoint. A preemption inside the bracket
+  // would blur the distance by up to half its width, so the narrowest of a few brackets is used.
+  constexpr int kTries = 4;
+  std::int64_t best_width = std::numeric_limits<std::int64_t>::max();
+  std::int64_t best_realtime = 0;
+  std::int64_t best_monotonic = 0;
+  for (int i = 0; i < kTries; ++i) {
+    const std::int64_t before = read_ns(CLOCK_MONOTONIC);
+    const std::int64_t realtime = read_ns(CLOCK_REALTIME);
+    const std::int64_t after = read_ns(CLOCK_MONOTONIC);
+    if (after - before < best_width) {
+      best_width = after - before;
+      best_realtime = realtime;
+      best_monotonic = before + (after - before) / 2;
+    }
+  }
+  return observe(best_realtime, best_monotonic);
 }
 
 }  // namespace ravon::timesync
