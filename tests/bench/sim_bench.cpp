@@ -2,6 +2,7 @@
 // the sensor model), at 640x480 and KITTI's 1226x370, with disturbers covering 20% of the view.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <memory>
 
 #include "mocks/sim/world.hpp"
@@ -25,6 +26,9 @@ void render_pairs(benchmark::State& state, int width, int height, double fx) {
     state.SkipWithError(world.error().message.c_str());
     return;
   }
+  // llvmpipe renders on its own threads: the process CPU time shows the cost independent of machine load.
+  timespec cpu_start{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu_start);
   for (auto _ : state) {
     auto frame = (*world)->next_frame();
     if (!frame) {
@@ -33,6 +37,11 @@ void render_pairs(benchmark::State& state, int width, int height, double fx) {
     }
     benchmark::DoNotOptimize(frame);
   }
+  timespec cpu_end{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu_end);
+  const double cpu_s = static_cast<double>(cpu_end.tv_sec - cpu_start.tv_sec) +
+                       static_cast<double>(cpu_end.tv_nsec - cpu_start.tv_nsec) * 1e-9;
+  state.counters["process_cpu_ms_per_pair"] = 1e3 * cpu_s / static_cast<double>(state.iterations());
   state.counters["pairs_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
