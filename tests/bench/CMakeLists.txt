@@ -13,3 +13,4 @@ ravon_add_benchmark(vo_bench SOURCES vo_bench.cpp LINKS ravon::vo ravon::mocks_d
 ravon_add_benchmark(sim_bench SOURCES sim_bench.cpp LINKS ravon::mocks_sim)
 ravon_add_benchmark(aravis_stream_bench SOURCES aravis_stream_bench.cpp ../aravis/child_process.cpp LINKS ravon::aravis ravon_fake_stereo_core)
 ravon_add_benchmark(timesync_bench SOURCES timesync_bench.cpp LINKS ravon::timesync)
+ravon_add_benchmark(dataset_bench SOURCES dataset_bench.cpp LINKS ravon::mocks_dataset ravon::mocks_recording)

@@ -37,8 +37,9 @@ hal::StereoCalibration stereo_calibration_from_asl(const AslCameraSensor& left, 
 hal::Result<std::filesystem::path> find_asl_root(const std::filesystem::path& folder);
 
 // An EuRoC sequence, given at the mav0 level or its parent. Pairs cam0/cam1 by equal time stamps
-// (see PairingPolicy; unpaired images are listed in StereoDataset::unpaired). Ground truth is the
-// body's pose (GroundTruthFrame::kBody).
+// (see PairingPolicy; unpaired images are listed in StereoDataset::unpaired). Stamps: device time and
+// host arrival = the data.csv time in ns; frame ids = the row index in each camera's data.csv; sequence
+// = the pair index. Ground truth is the body's pose (GroundTruthFrame::kBody).
 hal::Result<StereoDataset> load_euroc_sequence(const std::filesystem::path& folder,
                                                PairingPolicy pairing = PairingPolicy::kTrimUnmatchedEnds);
 

@@ -38,7 +38,8 @@ hal::Result<std::vector<hal::RigidTransform>> parse_kitti_poses(std::string_view
 
 // A sequence folder (<root>/sequences/NN). Left and right images pair by file name; their count must
 // equal the lines of times.txt, and of poses/NN.txt when that file exists. Ground truth is the left
-// camera's pose (GroundTruthFrame::kLeftCamera) stamped with times.txt.
+// camera's pose (GroundTruthFrame::kLeftCamera) stamped with times.txt. Stamps: device time and host
+// arrival = times.txt in ns; frame ids and sequence = the pair index; body_from_left = identity.
 hal::Result<StereoDataset> load_kitti_sequence(const std::filesystem::path& sequence_folder);
 
 }  // namespace ravon::mocks::dataset
