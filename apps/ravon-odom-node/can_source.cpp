@@ -3,11 +3,14 @@
 namespace ravon::odom_node {
 
 hal::Result<std::unique_ptr<CanSource>> CanSource::create(std::unique_ptr<hal::CanBus> bus,
-                                                          const drivers::can::WheelGeometry& geometry) {
+                                                          const drivers::can::WheelGeometry& geometry,
+                                                          const timesync::ClockMapperConfig& clock) {
   auto odometry = drivers::can::WheelOdometry::create(geometry);
   if (!odometry) return tl::unexpected(odometry.error());
+  auto mapper = timesync::ClockMapper::create(clock);
+  if (!mapper) return tl::unexpected(mapper.error());
   if (auto started = bus->start(); !started) return tl::unexpected(started.error());
-  return std::unique_ptr<CanSource>(new CanSource(std::move(bus), std::move(*odometry)));
+  return std::unique_ptr<CanSource>(new CanSource(std::move(bus), std::move(*odometry), std::move(*mapper)));
 }
 
 CanSource::~CanSource() {
@@ -24,13 +27,19 @@ hal::Result<hal::OdometrySample> CanSource::next(std::chrono::milliseconds timeo
     if (!frame) return tl::unexpected(frame.error());
     // Refused frames are counted in the decoder's statistics, which the node reports at exit.
     const drivers::can::DspDecodeResult decoded = decoder_.push(*frame);
-    if (decoded.sample) return odometry_.update(*decoded.sample);
+    if (!decoded.sample) continue;
+    hal::WheelSample sample = *decoded.sample;
+    auto mapped = mapper_.stamp(sample.stamps);
+    if (!mapped) return tl::unexpected(mapped.error());
+    last_mapped_ = *mapped;
+    return odometry_.update(sample);
   }
 }
 
 drivers::dds::TimeHealth CanSource::time_health(hal::SystemTime now) const {
-  const auto& s = decoder_.statistics();
-  return {now, "dsp", false, 0, 0, s.samples, s.rejected_total(), s.restarts, 0};
+  const timesync::ClockMapperStatistics& s = mapper_.statistics();
+  return {now,        "dsp",    mapper_.ready(), last_mapped_.error_bound_ns, last_mapped_.epoch, s.samples,
+          s.outliers, s.resets, s.clock_steps};
 }
 
 }  // namespace ravon::odom_node

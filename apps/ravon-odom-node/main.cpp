@@ -33,6 +33,7 @@ struct Options {
   std::string slcan_device;
   std::uint32_t can_bitrate = 500'000;
   drivers::can::WheelGeometry geometry;
+  timesync::ClockMapperConfig clock;
   double duration_s = 0;
   double wait_for_subscriber_s = 0;
   std::string dds_config;
@@ -58,14 +59,14 @@ hal::Result<Source> make_source(const Options& options) {
   if (options.source == "slcan") {
     auto bus = std::make_unique<drivers::can::SlcanBus>(drivers::can::SlcanConfig{
         options.slcan_device, options.can_bitrate, true, std::chrono::milliseconds(500)});
-    auto can = odom_node::CanSource::create(std::move(bus), options.geometry);
+    auto can = odom_node::CanSource::create(std::move(bus), options.geometry, options.clock);
     if (!can) return tl::unexpected(can.error());
     made.source = std::move(*can);
     return made;
   }
   auto bus = std::make_unique<mocks::can::ScriptedCanBus>();
   mocks::can::ScriptedCanBus& bus_ref = *bus;
-  auto can = odom_node::CanSource::create(std::move(bus), options.geometry);
+  auto can = odom_node::CanSource::create(std::move(bus), options.geometry, options.clock);
   if (!can) return tl::unexpected(can.error());
   made.source = std::move(*can);
   made.mock_dsp =
@@ -128,6 +129,10 @@ int run(const Options& options, const sigset_t& signals) {
     if (!sample) {
       const hal::ErrorCode code = sample.error().code;
       if (code == hal::ErrorCode::kTimeout) continue;
+      if (code == hal::ErrorCode::kInvalidData) {
+        spdlog::warn("source: sample refused: {}", sample.error().message);
+        continue;
+      }
       if (code == hal::ErrorCode::kDisconnected) {
         spdlog::warn("source: {}; waiting for it to come back", sample.error().message);
         continue;
@@ -169,6 +174,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   auto* drive_group = app.add_option_group("drive", "the scripted drive (synthetic, mock-can)");
   std::string drive = "circle";
+  double dsp_latency_us = 0;
   drive_group->add_option("--drive", drive, "line or circle")
       ->check(CLI::IsMember({"line", "circle"}))
       ->capture_default_str();
@@ -188,6 +194,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   can_group->add_option("--track", options.geometry.track_m, "left to right wheel centre, m")
       ->capture_default_str();
+  can_group
+      ->add_option("--dsp-latency-us", dsp_latency_us,
+                   "constant part of the DSP-to-host latency (calibrated), subtracted from the mapped time")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--duration", options.duration_s, "seconds to publish; 0: until Ctrl-C")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -199,6 +210,7 @@ int main(int argc, char** argv) {
                  "Cyclone DDS configuration file (sets CYCLONEDDS_URI), e.g. drivers/dds/config/loopback.xml")
       ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
+  options.clock.transport_latency_ns = static_cast<std::int64_t>(dsp_latency_us * 1000);
   options.drive.shape = drive == "line" ? odom_node::DriveShape::kLine : odom_node::DriveShape::kCircle;
   options.geometry.effective_track_m = options.geometry.track_m;
 

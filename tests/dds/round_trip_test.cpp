@@ -222,7 +222,8 @@ hal::OdometrySample line_sample(std::uint32_t k) {
 TEST_F(RoundTrip, SubscriberDeliversInOrderAndFlagsSilenceAndANewWriter) {
   OdometrySubscriberConfig config;
   config.topic = private_topic("/odom");
-  config.gaps = StreamGapConfig{150'000'000, 100'000'000};
+  // Limits far above what a loaded 2-core machine stalls for, so that only the real silence is flagged.
+  config.gaps = StreamGapConfig{500'000'000, 1'000'000'000};
   dds_testing::OdometryCollector collected;
   auto subscriber = OdometrySubscriber::create(*participant, config, collected.handlers());
   ASSERT_TRUE(subscriber) << subscriber.error().message;

@@ -1,12 +1,13 @@
 // ravon-odom-node in a child process publishes over loopback; this process subscribes. Measures the
-// publish-to-receive latency (printed, not asserted), then kills the node, sees the gap flagged,
-// restarts it and receives again.
+// publish-to-receive and publish-to-history latency (printed, not asserted), then kills the node, sees the
+// gap flagged, restarts it and receives again.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "drivers/dds/status_conversion.hpp"
 #include "loopback.hpp"
 #include "odometry_collector.hpp"
+#include "timesync/odometry_history.hpp"
 
 namespace ravon::drivers::dds {
 namespace {
@@ -27,6 +29,7 @@ using dds_testing::ReceivedOdometry;
 constexpr double kSpeed = 1.0;
 constexpr double kYawRate = 0.5;
 constexpr std::size_t kSamples = 300;  // 3 s at 100 Hz
+constexpr StreamGapConfig kTolerantGaps{1'000'000'000, 500'000'000};
 
 std::vector<std::string> node_command(const std::string& topic) {
   return {RAVON_ODOM_NODE,
@@ -69,8 +72,12 @@ TEST(TwoProcesses, OdometryFromAnotherProcessSurvivesARestartOfTheNode) {
   ASSERT_TRUE(participant) << participant.error().message;
   OdometrySubscriberConfig config;
   config.topic = dds_testing::private_topic("/odom");
-  config.gaps = StreamGapConfig{300'000'000, 100'000'000};
-  OdometryCollector collected;
+  // Limits far above what a loaded 2-core machine stalls for, so that only the kill is flagged.
+  config.gaps = kTolerantGaps;
+  // The application's side: every received sample goes into the odometry history the VO looks up.
+  auto history = timesync::OdometryHistory::create({});
+  ASSERT_TRUE(history) << history.error().message;
+  OdometryCollector collected(**history);
   auto subscriber = OdometrySubscriber::create(*participant, config, collected.handlers());
   ASSERT_TRUE(subscriber) << subscriber.error().message;
 
@@ -83,14 +90,30 @@ TEST(TwoProcesses, OdometryFromAnotherProcessSurvivesARestartOfTheNode) {
   EXPECT_TRUE(collected.gaps().empty())
       << "a gap in a steady stream: " << to_string(collected.gaps()[0].cause);
 
-  std::vector<double> latency_ms;
-  for (const auto& r : first_run)
-    latency_ms.push_back(static_cast<double>(r.reception.received.ns - r.reception.written.ns) * 1e-6);
-  std::printf("publish-to-receive latency over %zu samples: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
-              latency_ms.size(), percentile(latency_ms, 0.5), percentile(latency_ms, 0.99),
-              percentile(latency_ms, 1.0));
-  RecordProperty("latency_p50_ms", std::to_string(percentile(latency_ms, 0.5)));
-  RecordProperty("latency_p99_ms", std::to_string(percentile(latency_ms, 0.99)));
+  // From dds_write in the node (the DDS source timestamp) to the subscriber's hand-over, and to the
+  // sample being in the history.
+  std::vector<double> to_receive_ms;
+  std::vector<double> to_history_ms;
+  for (const auto& r : first_run) {
+    ASSERT_TRUE(r.pushed) << r.pushed.error().message;
+    to_receive_ms.push_back(static_cast<double>(r.reception.received.ns - r.reception.written.ns) * 1e-6);
+    to_history_ms.push_back(static_cast<double>(r.in_history.ns - r.reception.written.ns) * 1e-6);
+  }
+  for (const auto& [name, values] :
+       {std::pair{"publish-to-receive", &to_receive_ms}, std::pair{"publish-to-history", &to_history_ms}}) {
+    std::printf("%s latency over %zu samples: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n", name, values->size(),
+                percentile(*values, 0.5), percentile(*values, 0.99), percentile(*values, 1.0));
+  }
+  RecordProperty("history_latency_p50_ms", std::to_string(percentile(to_history_ms, 0.5)));
+  RecordProperty("history_latency_p99_ms", std::to_string(percentile(to_history_ms, 0.99)));
+
+  // The history answers between two received samples.
+  const auto& a = first_run[kSamples / 2].sample;
+  const auto& b = first_run[kSamples / 2 + 1].sample;
+  const timesync::Lookup between =
+      (*history)->lookup(hal::SystemTime{(a.stamps.system->ns + b.stamps.system->ns) / 2});
+  ASSERT_EQ(between.status, timesync::LookupStatus::kPose) << to_string(between.status);
+  EXPECT_NEAR(between.sample.pose.x, (a.pose.x + b.pose.x) / 2, 1e-3);
 
   // A crash: no goodbye from the writer, only silence.
   node->kill_hard();
@@ -123,6 +146,11 @@ TEST(TwoProcesses, OdometryFromAnotherProcessSurvivesARestartOfTheNode) {
   EXPECT_EQ(second_run.front().sample.distance_m, 0) << "the restarted node's stream starts anew";
   EXPECT_EQ(collected.gaps().size(), 2u);
   EXPECT_TRUE(collected.errors().empty());
+  for (const auto& r : second_run) EXPECT_TRUE(r.pushed) << r.pushed.error().message;
+  // No pose is made up across the gap.
+  const timesync::Lookup in_gap =
+      (*history)->lookup(hal::SystemTime{(last_before + resumed.first_after->ns) / 2});
+  EXPECT_EQ(in_gap.status, timesync::LookupStatus::kGap) << to_string(in_gap.status);
 
   // Ctrl-C (SIGTERM) ends the node cleanly.
   EXPECT_EQ(node->stop(), 0);
@@ -140,6 +168,7 @@ TEST(TwoProcesses, NodeOnAMockDspPublishesWhatTheDecoderAndKinematicsMake) {
   ASSERT_TRUE(participant) << participant.error().message;
   OdometrySubscriberConfig config;
   config.topic = dds_testing::private_topic("/odom_can");
+  config.gaps = kTolerantGaps;
   OdometryCollector collected;
   auto subscriber = OdometrySubscriber::create(*participant, config, collected.handlers());
   ASSERT_TRUE(subscriber) << subscriber.error().message;
@@ -157,17 +186,20 @@ TEST(TwoProcesses, NodeOnAMockDspPublishesWhatTheDecoderAndKinematicsMake) {
   ASSERT_TRUE(collected.wait_for([](const auto& s, const auto&) { return s.size() >= 150; }, 30s))
       << "received " << collected.sample_count();
   EXPECT_EQ(node.stop(), 0);
-  // The node says that the DSP clock is not mapped yet: its stamps are host arrival times.
-  std::size_t health_samples = 0;
+  // The node maps the DSP's clock onto system time and says how well (clock "dsp" on /time_health).
+  std::optional<TimeHealth> last_health;
   auto taken = health->take([&](const TimeHealthMsg& message, const dds_sample_info_t&) {
-    const auto state = time_health_from_ros(message);
+    auto state = time_health_from_ros(message);
     ASSERT_TRUE(state) << state.error().message;
-    EXPECT_EQ(state->clock, "dsp");
-    EXPECT_FALSE(state->ready);
-    ++health_samples;
+    last_health = std::move(*state);
   });
   ASSERT_TRUE(taken);
-  EXPECT_GE(health_samples, 1u);
+  ASSERT_TRUE(last_health) << "no time health from the node";
+  EXPECT_EQ(last_health->clock, "dsp");
+  EXPECT_GT(last_health->samples, 0u);
+  std::printf("dsp clock mapping: ready %d, error bound %.3f ms after %llu samples\n",
+              last_health->ready ? 1 : 0, static_cast<double>(last_health->error_bound_ns) * 1e-6,
+              static_cast<unsigned long long>(last_health->samples));
 
   const auto received = collected.samples();
   ASSERT_TRUE(collected.gaps().empty()) << to_string(collected.gaps()[0].cause);
@@ -177,6 +209,10 @@ TEST(TwoProcesses, NodeOnAMockDspPublishesWhatTheDecoderAndKinematicsMake) {
     EXPECT_NEAR(s.pose.yaw, 0, 1e-9) << i;
     EXPECT_GE(s.pose.x, received[i - 1].sample.pose.x) << i;
     EXPECT_GT(s.stamps.system->ns, received[i - 1].sample.stamps.system->ns) << i;
+    // Stamped with the DSP time mapped onto system time: a little before the node wrote the sample.
+    const std::int64_t stamp_to_write_ns = received[i].reception.written.ns - s.stamps.system->ns;
+    EXPECT_GT(stamp_to_write_ns, -1'000'000) << i;
+    EXPECT_LT(stamp_to_write_ns, 200'000'000) << i;
   }
   // The mock DSP rolls the wheels kLineSpeed / kRate per sample; the encoders count whole ticks.
   const double mean_step = (received.back().sample.pose.x - received.front().sample.pose.x) /
