@@ -96,6 +96,13 @@ TEST(DspCodec, ChecksumCoversTheIdentifier) {
   EXPECT_EQ(dsp::decode_steering(frame).error(), dsp::Rejection::kBadChecksum);
 }
 
+TEST(DspCodec, EachDecoderRefusesTheOtherMessages) {  // found by fuzz_dsp_codec's round-trip check
+  const CanFrame ticks = dsp::encode(dsp::WheelTicksFrame{.ticks = {1, 2, 3, 4}, .counter = 5});
+  EXPECT_EQ(dsp::decode_steering(ticks).error(), dsp::Rejection::kWrongIdentifier);
+  EXPECT_EQ(dsp::decode_time_status(ticks).error(), dsp::Rejection::kWrongIdentifier);
+  EXPECT_TRUE(dsp::decode_wheel_ticks(ticks).has_value());
+}
+
 namespace {
 
 // An independent, bit-serial CRC-8/SAE-J1850 (MSB first, poly 0x1D, init 0xFF, xor-out 0xFF).

@@ -25,7 +25,8 @@ void seal(hal::CanFrame& frame, std::uint8_t counter) {
   write_bits(frame.data.data(), kChecksumStartBit, 8, checksum(frame.id, frame.data.data()));
 }
 
-tl::expected<std::uint8_t, Rejection> check(const hal::CanFrame& frame) {
+tl::expected<std::uint8_t, Rejection> check(const hal::CanFrame& frame, std::uint32_t expected_id) {
+  if (frame.id != expected_id) return tl::unexpected(Rejection::kWrongIdentifier);
   if (frame.extended || frame.remote || frame.fd) return tl::unexpected(Rejection::kWrongFormat);
   if (frame.length != kFrameLength) return tl::unexpected(Rejection::kWrongLength);
   if (checksum(frame.id, frame.data.data()) != read_bits(frame.data.data(), kChecksumStartBit, 8))
@@ -56,6 +57,8 @@ const char* to_string(Rejection rejection) {
       return "impossible tick jump";
     case Rejection::kTimeNotAdvancing:
       return "time not advancing";
+    case Rejection::kWrongIdentifier:
+      return "wrong identifier";
   }
   return "unknown";
 }
@@ -153,7 +156,7 @@ std::array<hal::CanFrame, 3> encode_sample(const hal::WheelSample& sample) {
 }
 
 tl::expected<WheelTicksFrame, Rejection> decode_wheel_ticks(const hal::CanFrame& frame) {
-  return check(frame).map([&frame](std::uint8_t counter) {
+  return check(frame, kWheelTicksId).map([&frame](std::uint8_t counter) {
     WheelTicksFrame ticks;
     for (std::size_t wheel = 0; wheel < 4; ++wheel) {
       ticks.ticks[wheel] =
@@ -165,7 +168,7 @@ tl::expected<WheelTicksFrame, Rejection> decode_wheel_ticks(const hal::CanFrame&
 }
 
 tl::expected<SteeringFrame, Rejection> decode_steering(const hal::CanFrame& frame) {
-  return check(frame).map([&frame](std::uint8_t counter) {
+  return check(frame, kSteeringId).map([&frame](std::uint8_t counter) {
     SteeringFrame steering;
     for (std::size_t wheel = 0; wheel < 4; ++wheel) {
       steering.steering[wheel] =
@@ -177,7 +180,7 @@ tl::expected<SteeringFrame, Rejection> decode_steering(const hal::CanFrame& fram
 }
 
 tl::expected<TimeStatusFrame, Rejection> decode_time_status(const hal::CanFrame& frame) {
-  return check(frame).map([&frame](std::uint8_t counter) {
+  return check(frame, kTimeStatusId).map([&frame](std::uint8_t counter) {
     TimeStatusFrame time_status;
     time_status.time_us = static_cast<std::uint32_t>(read_bits(frame.data.data(), kTimeStartBit, kTimeBits));
     time_status.status =

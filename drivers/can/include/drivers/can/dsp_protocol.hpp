@@ -47,8 +47,9 @@ enum class Rejection {
   kDuplicateSample,     // the same counter as the last accepted sample
   kImpossibleTickJump,  // a wheel moved more ticks than the vehicle can between two samples
   kTimeNotAdvancing,    // the DSP time stamp stood still or went backwards
+  kWrongIdentifier,     // a frame handed to the decoder of another DSP message
 };
-inline constexpr std::size_t kRejectionCount = 7;
+inline constexpr std::size_t kRejectionCount = 8;
 
 const char* to_string(Rejection rejection);
 
