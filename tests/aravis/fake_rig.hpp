@@ -59,14 +59,15 @@ inline std::vector<std::string> source_arguments(const fake_stereo::SourceOption
 
 // Starts ravon-fake-stereo serving `cameras` ("both", "left" or "right").
 inline ChildProcess serve(const FakeRigAddresses& rig, const fake_stereo::SourceOptions& source,
-                          const std::string& cameras, const std::vector<std::string>& extra = {}) {
+                          const std::string& cameras, const std::vector<std::string>& extra = {},
+                          std::chrono::seconds ready_within = std::chrono::seconds(30)) {
   std::vector<std::string> argv{RAVON_FAKE_STEREO, "--cameras",       cameras,           "--left-address",
                                 rig.left_address,  "--right-address", rig.right_address, "--left-serial",
                                 rig.left_serial,   "--right-serial",  rig.right_serial};
   const std::vector<std::string> from_source = source_arguments(source);
   argv.insert(argv.end(), from_source.begin(), from_source.end());
   argv.insert(argv.end(), extra.begin(), extra.end());
-  return ChildProcess::start(argv, "ready", std::chrono::seconds(30));
+  return ChildProcess::start(argv, "ready", ready_within);
 }
 
 // Why loopback cameras cannot run here, or nothing when they can.

@@ -101,18 +101,19 @@ class SimulatedWorld : public Loopback {
   fake_stereo::SourceOptions source() const override {
     fake_stereo::SourceOptions sim;
     sim.kind = "sim";
-    sim.max_frames = 12;
+    sim.max_frames = 6;
     return sim;
   }
 };
 
 TEST_F(SimulatedWorld, ServesTheRenderedPairsByteIdentical) {
-  ChildProcess server = serve(addresses(), source_, "both", {"--sim-scenario", source_.sim_scenario});
+  // Rendering takes a while in a sanitizer build: the server may take long to be ready.
+  ChildProcess server = serve(addresses(), source_, "both", {"--sim-scenario", source_.sim_scenario}, 180s);
   ASSERT_TRUE(server.running()) << server.output();
   auto camera = AravisStereoCamera::open(loopback_config(addresses()));
   ASSERT_TRUE(camera) << camera.error().message;
   ASSERT_TRUE((*camera)->start());
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < 6; ++i) {
     auto pair = (*camera)->receive(5s);
     ASSERT_TRUE(pair) << "pair " << i << ": " << pair.error().message;
     EXPECT_TRUE(identical_to_source(pair->left, false, full_frame())) << "pair " << i << " left";

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,6 +18,11 @@ struct PipeClose {
 };
 
 std::string run(const std::string& command) {
+  // umockdev-run preloads its library ahead of everything, ASan's runtime included; an ASan build of
+  // ravon-devices must be told that this order is fine.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string options = std::string(asan != nullptr ? asan : "") + ":verify_asan_link_order=0";
+  setenv("ASAN_OPTIONS", options.c_str(), 1);
   std::unique_ptr<FILE, PipeClose> pipe(popen(command.c_str(), "r"));
   std::string output;
   if (!pipe) return output;
