@@ -4,7 +4,11 @@
 // The estimator is the windowed lower envelope of Zhang, Liu and Xia (LowerEnvelope). On top of it the mapper
 // unwraps the counter, rejects outliers, detects device resets and system-clock steps, and reports an error
 // bound and a ready flag. Mapped time = envelope - transport_latency_ns: the constant part of the transport
-// latency cannot be seen from one-way stamps, so it is configured (calibrated), never estimated.
+// latency cannot be seen from one-way stamps, so it is configured (calibrated once per device and link,
+// e.g. from a host-timed light flash seen by the camera), never estimated.
+//
+// A re-initialisation (device reset, persistent outliers, system-clock step) keeps the skew learnt so far:
+// only the offset is learnt again, which takes a few samples (ravon-clock-eval scores the recovery).
 //
 // Threads: a mapper belongs to one thread (the driver's). Only the ClockStepSignal it follows is shared.
 #include <cstdint>

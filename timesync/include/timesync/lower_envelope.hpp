@@ -3,8 +3,12 @@
 //
 // Each sample is a point (x, y): x = device time, y = arrival time - device time, both in ns relative to an
 // origin. A transport delay is never negative, so every point lies on or above the true line
-// y = offset + skew * x. The estimate is the line that lies below every point and is highest at the mean x
-// of the window: the solution of Zhang et al.'s linear programme, an edge of the lower convex hull. Keeping
+// y = offset + skew * x. Zhang et al.'s estimate is the line that lies below every point and is highest at
+// the mean x of the window: the solution of their linear programme, an edge of the lower convex hull, and
+// the maximum-likelihood line when delays are exponential. By default (EnvelopeEstimate::kPosteriorMean)
+// the mapper takes instead the posterior mean over all lines below the points under that same model (flat
+// prior, the delays' mean estimated from the window); it is integrated in closed form between the hull's
+// edge slopes and has markedly fewer large errors (ravon-clock-eval --hull-edge compares the two). Keeping
 // only the last `window_ns` of samples lets the estimate follow a skew that drifts.
 //
 // While the window spans less than `min_hull_span_ns` and a skew is known from before (a device that
@@ -23,7 +27,7 @@ enum class EnvelopeEstimate {
 
 struct LowerEnvelopeConfig {
   std::int64_t window_ns = 30'000'000'000;
-  std::size_t capacity = 1024;  // points kept at most; the oldest go first when full
+  std::size_t capacity = 2048;  // points kept at most; the oldest go first when full
   // Samples closer than this in device time share one point (their lowest), so a fast stream (a 1 kHz DSP)
   // costs no more than a slow one.
   std::int64_t merge_ns = 20'000'000;
