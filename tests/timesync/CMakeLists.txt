@@ -18,3 +18,9 @@ if(ARAVIS_FOUND)
   set_tests_properties(timesync_aravis_fake_camera_stamps PROPERTIES LABELS aravis RESOURCE_LOCK aravis_gv_loopback
                        TIMEOUT 60)
 endif()
+
+if(TARGET ravon-clock-eval)
+  add_test(NAME timesync_clock_eval_csv
+           COMMAND ${CMAKE_COMMAND} -DEVAL=$<TARGET_FILE:ravon-clock-eval> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/clock_eval_csv
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/clock_eval_csv.cmake)
+endif()

@@ -1,0 +1,25 @@
+# ravon-clock-eval's CSV path end to end: write the synthetic streams as CSV, score them back from the files,
+# and refuse a malformed file with its name and line. Run with -DEVAL=<ravon-clock-eval> -DWORK=<folder>.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+execute_process(COMMAND ${EVAL} --write-csv ${WORK} RESULT_VARIABLE written)
+if(NOT written EQUAL 0)
+  message(FATAL_ERROR "--write-csv failed with ${written}")
+endif()
+execute_process(COMMAND ${EVAL} --csv ${WORK}/constant-skew.csv --csv ${WORK}/device-reset.csv
+                RESULT_VARIABLE scored OUTPUT_VARIABLE table)
+if(NOT scored EQUAL 0)
+  message(FATAL_ERROR "--csv failed with ${scored}")
+endif()
+# One row per file: name, then p50, p99 and max of the mapper and p99, max of naive stamping.
+foreach(name constant-skew device-reset)
+  if(NOT table MATCHES "${name}\\.csv +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+")
+    message(FATAL_ERROR "no score row for ${name}.csv in:\n${table}")
+  endif()
+endforeach()
+file(WRITE ${WORK}/bad.csv "# device_ns,host_ns,true_ns\n1,2,3\n4,x,6\n")
+execute_process(COMMAND ${EVAL} --csv ${WORK}/bad.csv RESULT_VARIABLE refused OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(refused EQUAL 0 OR NOT "${out}${err}" MATCHES "bad\\.csv:3: expected")
+  message(FATAL_ERROR "a malformed line was not refused by file and line (exit ${refused}):\n${out}${err}")
+endif()
+file(REMOVE_RECURSE ${WORK})
