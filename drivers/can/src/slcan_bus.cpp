@@ -91,7 +91,10 @@ hal::Status SlcanBus::write_all(const std::string& text) {
     const auto n = ::write(fd_.get(), text.data() + written, text.size() - written);
     if (n < 0 && errno == EAGAIN) {
       pollfd pfd{.fd = fd_.get(), .events = POLLOUT, .revents = 0};
-      ::poll(&pfd, 1, static_cast<int>(config_.command_timeout.count()));
+      if (::poll(&pfd, 1, static_cast<int>(config_.command_timeout.count())) == 0) {
+        return hal::make_error(hal::ErrorCode::kTimeout,
+                               "SLCAN " + config_.device + ": the adapter takes no more bytes");
+      }
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
@@ -123,7 +126,7 @@ hal::Status SlcanBus::command(const std::string& text) {
                              "SLCAN " + config_.device + ": no answer to \"" + text + "\"");
     }
     const auto n = ::read(fd_.get(), bytes, sizeof bytes);
-    if (n <= 0 && errno != EAGAIN && errno != EINTR) {
+    if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
       return hal::make_error(hal::ErrorCode::kDisconnected, errno_text("SLCAN " + config_.device + ": read"));
     }
     if (n > 0) splitter_.append({bytes, static_cast<std::size_t>(n)});
