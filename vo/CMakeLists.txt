@@ -3,8 +3,12 @@ ravon_add_library(NAME vo SOURCES
   src/correspondence.cpp
   src/disparity_offset_estimator.cpp
   src/feature_detector.cpp
+  src/flow_overlay.cpp
+  src/flow_prediction.cpp
   src/frame_report.cpp
   src/image_pyramid.cpp
+  src/odometry_delta.cpp
+  src/odometry_gate.cpp
   src/pose_refiner.cpp
   src/preemptive_ransac.cpp
   src/rectifier.cpp

@@ -55,6 +55,7 @@ StereoOdometry::StereoOdometry(const Rectifier& rectifier, const hal::StereoCali
   match_observations_.reserve(capacity);
   current_observations_.reserve(capacity);
   guesses_.reserve(capacity);
+  prior_disparity_.reserve(capacity);
   match_feature_.reserve(capacity);
   correspondences_.reserve(capacity);
   verdicts_.reserve(capacity);
@@ -103,6 +104,7 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
   report_.times = {};
   report_.tracks.clear();
   report_.new_keyframe = false;
+  report_.prior_distrusted = false;
   report_.features = report_.tracked = report_.stereo_matched = report_.inliers = report_.hypotheses_scored =
       0;
   report_.reprojection_rms_px = 0;
@@ -142,6 +144,7 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
 
   report_.features = static_cast<int>(key_points_.size());
   seeds_.clear();
+  prior_disparity_.clear();
   if (prior != nullptr) seed_from_prior(*prior);
   tracker_.track(key_pyramid_, left_pyramid_, key_points_, seeds_, current_points_, tracked_);
   report_.times.track_ms = ms_since(mark);
@@ -201,6 +204,7 @@ void StereoOdometry::seed_from_prior(const MotionPrior& prior) {
   const auto& geometry = rectifier_.geometry();
   const Eigen::Isometry3d key_to_current = prior.camera_delta * key_to_previous_;
   seeds_.assign(key_points_.begin(), key_points_.end());
+  prior_disparity_.assign(key_points_.size(), -1.0f);
   for (std::size_t i = 0; i < key_points_.size(); ++i) {
     if (!key_has_stereo_[i]) continue;
     const Eigen::Vector3d q = key_to_current * geometry.triangulate(key_observations_[i], offset_.value());
@@ -208,6 +212,7 @@ void StereoOdometry::seed_from_prior(const MotionPrior& prior) {
     const StereoObservation p = geometry.project(q, offset_.value());
     if (p.u_left >= 0 && p.v >= 0 && p.u_left < geometry.width && p.v < geometry.height) {
       seeds_[i] = cv::Point2f(static_cast<float>(p.u_left), static_cast<float>(p.v));
+      prior_disparity_[i] = static_cast<float>(p.u_left - p.u_right);
     }
   }
 }
@@ -220,7 +225,10 @@ void StereoOdometry::match_tracked() {
     if (!tracked_[i]) continue;
     match_points_.push_back(current_points_[i]);
     const StereoObservation& key = key_observations_[i];
-    guesses_.push_back(key_has_stereo_[i] ? static_cast<float>(key.u_left - key.u_right) : -1.0f);
+    const bool predicted = !prior_disparity_.empty() && prior_disparity_[i] > 0;
+    guesses_.push_back(predicted            ? prior_disparity_[i]
+                       : key_has_stereo_[i] ? static_cast<float>(key.u_left - key.u_right)
+                                            : -1.0f);
     match_feature_.push_back(static_cast<std::uint32_t>(i));
   }
   matcher_.match(left_pyramid_, right_pyramid_, match_points_, guesses_, offset_.value(), match_observations_,
@@ -261,7 +269,11 @@ void StereoOdometry::build_correspondences(const MotionPrior* prior) {
   report_.stereo_matched = static_cast<int>(correspondences_.size());
   if (filter_ == nullptr || prior == nullptr) return;
   verdicts_.assign(correspondences_.size(), TrackClass::kUnclassified);
-  filter_->classify(correspondences_, *prior, geometry, verdicts_);
+  // The tracks start at the keyframe, the prior at the previous frame: gate with key -> current.
+  MotionPrior key_prior = *prior;
+  key_prior.camera_delta = prior->camera_delta * key_to_previous_;
+  filter_->classify(correspondences_, key_prior, geometry, verdicts_);
+  report_.prior_distrusted = !filter_->prior_trusted();
   std::size_t kept = 0;
   for (std::size_t k = 0; k < correspondences_.size(); ++k) {
     TrackReport& track = report_.tracks[correspondences_[k].track];

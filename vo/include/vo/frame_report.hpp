@@ -47,6 +47,7 @@ struct FrameReport {
   bool ok = false;
   FailureReason failure = FailureReason::kNone;
   bool new_keyframe = false;
+  bool prior_distrusted = false;  // the track filter judged the motion prior wrong: this step is vision-only
   int features = 0;  // in the reference frame
   int tracked = 0;
   int stereo_matched = 0;  // tracked and with a 3D point at both times

@@ -100,6 +100,7 @@ class StereoOdometry {
   std::vector<cv::Point2f> seeds_, current_points_, match_points_;
   std::vector<std::uint8_t> tracked_, match_ok_, inliers_;
   std::vector<float> guesses_;
+  std::vector<float> prior_disparity_;  // the prior's predicted disparity per key point, -1 where none
   std::vector<std::uint32_t> match_feature_;
   std::vector<StereoObservation> match_observations_, current_observations_;
   std::vector<std::uint8_t> current_has_stereo_;

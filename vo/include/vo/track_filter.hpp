@@ -15,6 +15,8 @@ class TrackFilter {
   // Writes one verdict per correspondence; kWrongFlow drops it before RANSAC.
   virtual void classify(std::span<const Correspondence> correspondences, const MotionPrior& prior,
                         const StereoGeometry& geometry, std::span<TrackClass> verdicts) = 0;
+  // False when the last classify() found the prior itself wrong and left the step vision-only.
+  virtual bool prior_trusted() const { return true; }
 };
 
 }  // namespace ravon::vo

@@ -1,0 +1,160 @@
+// The gate on synthetic tracks with known outliers, and the distrust of scripted wrong odometry.
+#include "vo/odometry_gate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "synthetic_tracks.hpp"
+#include "vo/odometry_delta.hpp"
+
+namespace {
+
+using namespace ravon::vo;
+using namespace ravon::vo::testing;
+
+struct Counts {
+  int true_positive = 0, false_positive = 0, false_negative = 0, unclassified = 0;
+};
+
+Counts score(const std::vector<TrackClass>& verdicts, const std::vector<bool>& outlier) {
+  Counts c;
+  for (std::size_t k = 0; k < verdicts.size(); ++k) {
+    if (verdicts[k] == TrackClass::kUnclassified) ++c.unclassified;
+    const bool rejected = verdicts[k] == TrackClass::kWrongFlow;
+    if (rejected && outlier[k]) ++c.true_positive;
+    if (rejected && !outlier[k]) ++c.false_positive;
+    if (!rejected && outlier[k]) ++c.false_negative;
+  }
+  return c;
+}
+
+// Every fourth track is moved by an independent motion of 3-15 px in the current image.
+std::vector<bool> disturb(std::vector<Correspondence>& tracks, const StereoGeometry& g, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> shift(3, 15), sign(-1, 1);
+  std::vector<bool> outlier(tracks.size(), false);
+  for (std::size_t k = 0; k < tracks.size(); k += 4) {
+    const double du = shift(rng) * (sign(rng) < 0 ? -1 : 1);
+    tracks[k].current.u_left += du;
+    tracks[k].current.u_right += du;
+    tracks[k].current_point = g.triangulate(tracks[k].current, 0);
+    outlier[k] = true;
+  }
+  return outlier;
+}
+
+OdometryDelta straight(double metres) {
+  OdometryDelta d;
+  d.forward_m = metres;
+  d.interval_s = 0.1;
+  d.covariance = Eigen::Vector3d(1e-4 * metres, 1e-5 * metres, 1e-5 * metres).asDiagonal();
+  return d;
+}
+
+class GateTest : public ::testing::Test {
+ protected:
+  StereoGeometry geometry = test_geometry();
+  OdometryGate gate{GateParams{}, OdometryParams{}, geometry};
+};
+
+TEST_F(GateTest, RejectsIndependentlyMovingTracksAndKeepsTheStaticScene) {
+  const OdometryDelta odometry = straight(0.3);
+  const MotionPrior prior = camera_prior(odometry, test_vehicle_from_camera());
+  auto tracks = static_scene(geometry, prior.camera_delta, 200, 3);
+  const auto outlier = disturb(tracks, geometry, 4);
+  std::vector<TrackClass> verdicts(tracks.size());
+  gate.classify(tracks, prior, geometry, verdicts);
+  const Counts c = score(verdicts, outlier);
+  EXPECT_TRUE(gate.prior_trusted());
+  EXPECT_EQ(c.unclassified, 0);
+  EXPECT_EQ(c.false_negative, 0);
+  EXPECT_EQ(c.false_positive, 0);
+  EXPECT_EQ(c.true_positive, 50);
+}
+
+TEST_F(GateTest, TheRefinedPassAbsorbsThePitchThatPlanarOdometryCannotSee) {
+  // The ground tilts the vehicle by 1 degree between the frames: up to ~9 px of flow that the planar
+  // odometry does not predict. The static scene must still pass, the 3-15 px disturbers must not.
+  const OdometryDelta odometry = straight(0.3);
+  const MotionPrior prior = camera_prior(odometry, test_vehicle_from_camera());
+  Eigen::Isometry3d pitched = Eigen::Isometry3d::Identity();
+  pitched.linear() = Eigen::AngleAxisd(0.0175, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  auto tracks = static_scene(geometry, pitched * prior.camera_delta, 200, 5);
+  const auto outlier = disturb(tracks, geometry, 6);
+  std::vector<TrackClass> verdicts(tracks.size());
+  gate.classify(tracks, prior, geometry, verdicts);
+  const Counts c = score(verdicts, outlier);
+  EXPECT_TRUE(gate.outcome().refined);
+  EXPECT_LE(c.false_positive, 4);
+  EXPECT_GE(c.true_positive, 48);
+}
+
+TEST_F(GateTest, WithoutTheRefinedPassTheGateGrowsWithTheOdometrysCovariance) {
+  GateParams params;
+  params.refine = false;
+  OdometryGate coarse(params, OdometryParams{}, geometry);
+  OdometryDelta odometry = straight(0.3);
+  const OdometryUncertainty flat{.tilt_sigma_rad_per_m = 0, .vertical_sigma_m_per_m = 0};
+  const MotionPrior prior = camera_prior(odometry, test_vehicle_from_camera(), flat);
+  // The truth drove 0.3 m further than the odometry says.
+  auto tracks =
+      static_scene(geometry, camera_prior(straight(0.6), test_vehicle_from_camera()).camera_delta, 200, 7);
+  std::vector<TrackClass> verdicts(tracks.size());
+  coarse.classify(tracks, prior, geometry, verdicts);
+  const int tight = coarse.outcome().consistent;
+  odometry.covariance(0, 0) = 0.3 * 0.3;
+  coarse.classify(tracks, camera_prior(odometry, test_vehicle_from_camera(), flat), geometry, verdicts);
+  EXPECT_LT(tight, 200);
+  EXPECT_EQ(coarse.outcome().consistent, 200);
+}
+
+TEST_F(GateTest, SpinningWheelsOnAStuckVehicleAreDetectedAndTheStepGoesVisionOnly) {
+  // Scripted odometry: the wheels report 0.4 m forward, the camera did not move at all.
+  const MotionPrior prior = camera_prior(straight(0.4), test_vehicle_from_camera());
+  auto tracks = static_scene(geometry, Eigen::Isometry3d::Identity(), 200, 8);
+  std::vector<TrackClass> verdicts(tracks.size());
+  gate.classify(tracks, prior, geometry, verdicts);
+  EXPECT_FALSE(gate.prior_trusted());
+  EXPECT_EQ(score(verdicts, std::vector<bool>(tracks.size(), false)).unclassified, 200);
+  EXPECT_GE(gate.outcome().consensus_cells, GateParams{}.distrust_min_cells);
+}
+
+TEST_F(GateTest, RecoversOnTheNextFrameWhereOdometryAndVisionAgree) {
+  const MotionPrior wrong = camera_prior(straight(0.4), test_vehicle_from_camera());
+  auto still = static_scene(geometry, Eigen::Isometry3d::Identity(), 200, 9);
+  std::vector<TrackClass> verdicts(still.size());
+  gate.classify(still, wrong, geometry, verdicts);
+  ASSERT_FALSE(gate.prior_trusted());
+  const MotionPrior right = camera_prior(straight(0.3), test_vehicle_from_camera());
+  auto moving = static_scene(geometry, right.camera_delta, 200, 10);
+  gate.classify(moving, right, geometry, verdicts);
+  EXPECT_TRUE(gate.prior_trusted());
+  EXPECT_EQ(gate.outcome().consistent, 200);
+}
+
+TEST_F(GateTest, ALargeDisturberInOneCornerDoesNotMakeTheOdometryDistrusted) {
+  // 70 % of the tracks lie on one rigid object in the image's top-left quarter; it moves on its own.
+  const MotionPrior prior = camera_prior(straight(0.3), test_vehicle_from_camera());
+  auto tracks = static_scene(geometry, prior.camera_delta, 60, 11);
+  Eigen::Isometry3d object_motion = prior.camera_delta;
+  object_motion.translation() += Eigen::Vector3d(0.4, 0, 0);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(20, 300), v(20, 220);
+  std::vector<bool> outlier(tracks.size(), false);
+  while (tracks.size() < 200) {
+    const double depth = 8;
+    const Eigen::Vector3d p((u(rng) - geometry.cx) * depth / geometry.fx,
+                            (v(rng) - geometry.cy) * depth / geometry.fy, depth);
+    tracks.push_back(observe(geometry, p, object_motion, static_cast<std::uint32_t>(tracks.size())));
+    outlier.push_back(true);
+  }
+  std::vector<TrackClass> verdicts(tracks.size());
+  gate.classify(tracks, prior, geometry, verdicts);
+  EXPECT_TRUE(gate.prior_trusted());
+  const Counts c = score(verdicts, outlier);
+  EXPECT_EQ(c.false_negative, 0);
+  EXPECT_EQ(c.false_positive, 0);
+}
+
+}  // namespace

@@ -1,0 +1,91 @@
+#pragma once
+// The wrong-optical-flow filter (DESIGN.md step 6) and the distrust of the odometry itself.
+//
+// 1. Coarse gate: each landmark is moved by the odometry prior and projected into the images at t. A
+//    track whose left-image position or disparity lands further from the prediction than the gate is
+//    wrong flow. The gate, in pixels, is sqrt(min_gate^2 + k^2 sigma^2), where sigma^2 is the largest
+//    variance that the prior's covariance (which grows with the odometry's own covariance and the sample's
+//    age, see camera_prior) and the landmark's depth uncertainty put on the predicted position, plus the
+//    tracking noise.
+// 2. Odometry-anchored refinement: the motion is refined on the coarse gate's consistent tracks only, so a
+//    disturber can never pull it, and if it stays within the prior's uncertainty every track is gated
+//    again around it with only the tracking and depth noise. Planar odometry cannot see the pitch and roll
+//    of rough ground; this pass removes that slack from the gate.
+// 3. Distrust: when pass 2 cannot confirm the odometry (the coarse gate accepted too few tracks, or their
+//    motion lies outside the odometry's uncertainty), a vision-only preemptive RANSAC looks for the motion
+//    most tracks agree on. If that consensus is large, spread over the image, at least
+//    distrust_min_consensus_ratio times the tracks the odometry's motion explains without slack, and
+//    incompatible with the odometry, then the odometry is wrong (slip, spinning wheels, a wheel in the air),
+//    not the world: every track is left unclassified (the step runs vision-only) and prior_trusted() says so.
+//    A consensus that the odometry does confirm is used for the tight gate instead. Each frame is judged
+//    afresh, so the filter recovers as soon as odometry and vision agree again.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "vo/params.hpp"
+#include "vo/pose_refiner.hpp"
+#include "vo/preemptive_ransac.hpp"
+#include "vo/track_filter.hpp"
+
+namespace ravon::vo {
+
+struct GateParams {
+  double tracking_sigma_px = 0.5;  // one image coordinate of a tracked or matched point
+  double disparity_sigma_px = 0.3;
+  double gate_sigmas = 3.0;
+  double min_gate_px = 2.0;
+  // Pass 2
+  bool refine = true;
+  int min_refine_tracks = 12;
+  double max_refine_mahalanobis2 = 22.5;  // chi^2(6) at 0.999: the refined motion must fit the prior
+  // Distrust of the odometry
+  double distrust_max_consistent_fraction = 0.4;
+  int distrust_min_consensus = 24;
+  // Consensus tracks per track that the odometry explains exactly (its motion, tracking noise only).
+  double distrust_min_consensus_ratio = 2.0;
+  double distrust_inlier_px = 2.0;
+  int distrust_grid = 4;  // the image is cut into grid x grid cells
+  int distrust_min_cells = 6;
+};
+
+struct GateOutcome {
+  int tracks = 0;
+  int consistent = 0;
+  int wrong = 0;
+  bool refined = false;
+  bool prior_trusted = true;
+  int rejected_consensus = 0;  // the vision-only consensus, where pass 2 could not confirm the odometry
+  int consensus_cells = 0;     // grid cells it covers
+};
+
+class OdometryGate : public TrackFilter {
+ public:
+  OdometryGate(const GateParams& gate, const OdometryParams& odometry, const StereoGeometry& geometry);
+
+  void classify(std::span<const Correspondence> correspondences, const MotionPrior& prior,
+                const StereoGeometry& geometry, std::span<TrackClass> verdicts) override;
+  bool prior_trusted() const override { return outcome_.prior_trusted; }
+  const GateOutcome& outcome() const { return outcome_; }
+  const GateParams& params() const { return params_; }
+
+ private:
+  // Gates every correspondence around `motion` with that motion's covariance; returns the consistent count.
+  // An empty `verdicts` only counts.
+  int gate(std::span<const Correspondence> correspondences, const Eigen::Isometry3d& motion,
+           const Eigen::Matrix<double, 6, 6>& covariance, const StereoGeometry& geometry,
+           std::span<TrackClass> verdicts) const;
+  double mahalanobis2(const Eigen::Isometry3d& motion, const MotionPrior& prior) const;
+  // The grid cells that the correspondences flagged in flags_ cover in the current image.
+  int spread_cells(std::span<const Correspondence> correspondences, const StereoGeometry& geometry);
+
+  GateParams params_;
+  PreemptiveRansac ransac_;
+  PoseRefiner refiner_;
+  GateOutcome outcome_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<int> cells_;
+};
+
+}  // namespace ravon::vo

@@ -1,0 +1,148 @@
+#include "vo/odometry_gate.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "vo/flow_prediction.hpp"
+
+namespace ravon::vo {
+namespace {
+
+RansacParams consensus_params(const OdometryParams& odometry, const GateParams& gate) {
+  RansacParams p = odometry.ransac;
+  p.inlier_threshold_px = gate.distrust_inlier_px;
+  return p;
+}
+
+Eigen::Matrix<double, 6, 1> log_small(const Eigen::Isometry3d& m) {
+  const Eigen::AngleAxisd aa(m.linear());
+  Eigen::Matrix<double, 6, 1> xi;
+  xi << m.translation(), aa.axis() * aa.angle();
+  return xi;
+}
+
+}  // namespace
+
+OdometryGate::OdometryGate(const GateParams& gate, const OdometryParams& odometry,
+                           const StereoGeometry& geometry)
+    : params_(gate),
+      ransac_(consensus_params(odometry, gate), geometry),
+      refiner_(odometry.refine, geometry) {
+  const std::size_t capacity =
+      static_cast<std::size_t>(odometry.detector.bucket_cols * odometry.detector.bucket_rows *
+                               odometry.detector.features_per_bucket) *
+      2;
+  flags_.reserve(capacity);
+  cells_.reserve(static_cast<std::size_t>(gate.distrust_grid * gate.distrust_grid));
+}
+
+int OdometryGate::gate(std::span<const Correspondence> correspondences, const Eigen::Isometry3d& motion,
+                       const Eigen::Matrix<double, 6, 6>& covariance, const StereoGeometry& geometry,
+                       std::span<TrackClass> verdicts) const {
+  const double k2 = params_.gate_sigmas * params_.gate_sigmas;
+  const double min2 = params_.min_gate_px * params_.min_gate_px;
+  // Tracked at t and matched at t-1 and t: two measurements per coordinate, four per disparity.
+  const double tracking2 = params_.tracking_sigma_px * params_.tracking_sigma_px;
+  int consistent = 0;
+  for (std::size_t k = 0; k < correspondences.size(); ++k) {
+    const Correspondence& c = correspondences[k];
+    const double depth_sigma = stereo_depth_sigma(geometry, c.previous_point.z(), params_.disparity_sigma_px);
+    const FlowPrediction p = predict_flow(geometry, motion, covariance, c.previous_point, depth_sigma);
+    if (!p.valid) {
+      if (!verdicts.empty()) verdicts[k] = TrackClass::kWrongFlow;
+      continue;
+    }
+    // The larger eigenvalue of the left image's 2x2 covariance.
+    const double a = p.covariance(0, 0), b = p.covariance(0, 1), c2 = p.covariance(1, 1);
+    const double image_var = 0.5 * (a + c2) + std::sqrt(0.25 * (a - c2) * (a - c2) + b * b) + 2 * tracking2;
+    const Eigen::Vector3d d(1, 0, -1);
+    const double disparity_var = d.dot(p.covariance * d) + 4 * tracking2;
+    const double du = c.current.u_left - p.observation.u_left;
+    const double dv = c.current.v - p.observation.v;
+    const double dd = (c.current.u_left - c.current.u_right) - (p.observation.u_left - p.observation.u_right);
+    const bool image_ok = du * du + dv * dv <= min2 + k2 * image_var;
+    const bool disparity_ok = dd * dd <= min2 + k2 * disparity_var;
+    if (!verdicts.empty())
+      verdicts[k] = image_ok && disparity_ok ? TrackClass::kConsistent : TrackClass::kWrongFlow;
+    if (image_ok && disparity_ok) ++consistent;
+  }
+  return consistent;
+}
+
+double OdometryGate::mahalanobis2(const Eigen::Isometry3d& motion, const MotionPrior& prior) const {
+  const Eigen::Matrix<double, 6, 1> xi = log_small(motion * prior.camera_delta.inverse());
+  return xi.dot(prior.covariance.ldlt().solve(xi));
+}
+
+int OdometryGate::spread_cells(std::span<const Correspondence> correspondences,
+                               const StereoGeometry& geometry) {
+  const int grid = params_.distrust_grid;
+  cells_.assign(static_cast<std::size_t>(grid * grid), 0);
+  for (std::size_t k = 0; k < correspondences.size(); ++k) {
+    if (!flags_[k]) continue;
+    const auto cell = [&](double x, int size) {
+      return std::clamp(static_cast<int>(x * grid / size), 0, grid - 1);
+    };
+    const int col = cell(correspondences[k].current.u_left, geometry.width);
+    const int row = cell(correspondences[k].current.v, geometry.height);
+    cells_[static_cast<std::size_t>(row * grid + col)] = 1;
+  }
+  return static_cast<int>(std::count(cells_.begin(), cells_.end(), 1));
+}
+
+void OdometryGate::classify(std::span<const Correspondence> correspondences, const MotionPrior& prior,
+                            const StereoGeometry& geometry, std::span<TrackClass> verdicts) {
+  outcome_ = {};
+  outcome_.tracks = static_cast<int>(correspondences.size());
+  outcome_.consistent = gate(correspondences, prior.camera_delta, prior.covariance, geometry, verdicts);
+  const Eigen::Matrix<double, 6, 6> exact = Eigen::Matrix<double, 6, 6>::Zero();
+
+  // Pass 2: refine on what the odometry accepted; use it when it stays within the odometry's uncertainty.
+  if (params_.refine && outcome_.consistent >= params_.min_refine_tracks) {
+    flags_.resize(correspondences.size());
+    for (std::size_t k = 0; k < correspondences.size(); ++k) {
+      flags_[k] = verdicts[k] == TrackClass::kConsistent ? 1 : 0;
+    }
+    const RefineResult refined = refiner_.refine(correspondences, flags_, prior.camera_delta, 0, false);
+    if (refined.ok && refined.motion.matrix().allFinite() &&
+        mahalanobis2(refined.motion, prior) <= params_.max_refine_mahalanobis2) {
+      outcome_.refined = true;
+      outcome_.consistent = gate(correspondences, refined.motion, exact, geometry, verdicts);
+      outcome_.wrong = outcome_.tracks - outcome_.consistent;
+      return;
+    }
+  }
+
+  // The odometry and the tracks it accepted disagree, or it accepted too few: look for the motion most
+  // tracks agree on, by vision alone.
+  const double consistent_fraction =
+      correspondences.empty() ? 1.0 : static_cast<double>(outcome_.consistent) / outcome_.tracks;
+  const bool suspicious = params_.refine || consistent_fraction < params_.distrust_max_consistent_fraction;
+  if (suspicious &&
+      correspondences.size() >= static_cast<std::size_t>(std::max(3, params_.distrust_min_consensus))) {
+    const RansacResult consensus = ransac_.estimate(correspondences, 0);
+    if (consensus.found) {
+      outcome_.rejected_consensus = ransac_.classify(correspondences, consensus.motion, 0, flags_);
+      outcome_.consensus_cells = spread_cells(correspondences, geometry);
+      const bool large = outcome_.rejected_consensus >= params_.distrust_min_consensus &&
+                         outcome_.consensus_cells >= params_.distrust_min_cells;
+      if (large && mahalanobis2(consensus.motion, prior) <= params_.max_refine_mahalanobis2) {
+        // The odometry confirms the vision consensus: gate tightly around it.
+        outcome_.refined = true;
+        outcome_.consistent = gate(correspondences, consensus.motion, exact, geometry, verdicts);
+      } else if (large && outcome_.rejected_consensus >=
+                              params_.distrust_min_consensus_ratio *
+                                  gate(correspondences, prior.camera_delta, exact, geometry, {})) {
+        outcome_.prior_trusted = false;
+        std::fill(verdicts.begin(), verdicts.end(), TrackClass::kUnclassified);
+        outcome_.consistent = 0;
+        outcome_.wrong = 0;
+        return;
+      }
+    }
+  }
+  outcome_.wrong = outcome_.tracks - outcome_.consistent;
+}
+
+}  // namespace ravon::vo
