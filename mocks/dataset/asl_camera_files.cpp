@@ -1,5 +1,6 @@
 #include <yaml-cpp/yaml.h>
 
+#include <exception>
 #include <string>
 
 #include "mocks/dataset/euroc.hpp"
@@ -190,6 +191,8 @@ hal::Result<AslCameraSensor> parse_asl_camera_yaml(std::string_view text, std::s
   } catch (const YAML::Exception& error) {
     return tl::unexpected(
         text_error({file_name, static_cast<std::size_t>(error.mark.line) + 1}, "YAML: " + error.msg));
+  } catch (const std::exception& error) {
+    return tl::unexpected(text_error({file_name, 0}, std::string("YAML: ") + error.what()));
   }
 }
 

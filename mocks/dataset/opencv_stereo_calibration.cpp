@@ -1,6 +1,7 @@
 #include "mocks/dataset/opencv_stereo_calibration.hpp"
 
 #include <cmath>
+#include <exception>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -147,6 +148,8 @@ hal::Result<hal::StereoCalibration> parse_opencv_stereo_calibration(std::string_
     return parse_storage(storage, file_name);
   } catch (const cv::Exception& error) {
     return tl::unexpected(text_error({file_name, 0}, "cannot parse: " + error.err));
+  } catch (const std::exception& error) {  // cv::FileStorage also lets std::length_error and the like out
+    return tl::unexpected(text_error({file_name, 0}, std::string("cannot parse: ") + error.what()));
   }
 }
 
