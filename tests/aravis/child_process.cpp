@@ -40,6 +40,8 @@ ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);
     dup2(pipe_fds[1], STDOUT_FILENO);
+    const int nothing = open("/dev/null", O_RDONLY);
+    if (nothing >= 0) dup2(nothing, STDIN_FILENO);
     // Under ThreadSanitizer the child needs the same runtime options as the test (see tsan_options.cpp).
     if (const char* tsan = std::getenv("TSAN_OPTIONS")) {
       const std::string options = std::string(tsan) + ":detect_deadlocks=0";

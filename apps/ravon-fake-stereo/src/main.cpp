@@ -6,7 +6,9 @@
 // the left one is 127.0.0.1 and the right one 127.0.0.2; the program adds 127.0.0.2 to lo when it runs as
 // root (`ip addr add 127.0.0.2/8 dev lo`), or says what to run. A driver receiving on loopback must disable
 // the packet socket and set the socket buffer to auto (ravon::aravis::TransportConfig::loopback()).
+#include <poll.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -14,6 +16,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -34,7 +37,8 @@ int main(int argc, char** argv) {
   using namespace ravon::fake_stereo;
   CLI::App app{
       "Serve a stereo pair of fake GigE Vision cameras (Aravis) from a dataset, a recording or "
-      "synthetic images, with the source's own time stamps."};
+      "synthetic images, with the source's own time stamps. While it runs, the commands 'stop [left|right]' "
+      "and 'start [left|right]' on stdin unplug and plug in a camera."};
   SourceOptions source;
   FakeCameraOptions left{"127.0.0.1", "RAVON-L", false, 0, 0};
   FakeCameraOptions right{"127.0.0.2", "RAVON-R", true, 0, 0};
@@ -78,7 +82,7 @@ int main(int argc, char** argv) {
   std::vector<FakeCameraOptions> wanted;
   if (cameras != "right") wanted.push_back(left);
   if (cameras != "left") wanted.push_back(right);
-  std::vector<std::unique_ptr<FakeCamera>> served;
+  std::vector<std::unique_ptr<FakeCamera>> served(wanted.size());
   for (FakeCameraOptions& options : wanted) {
     options.rate_hz = rate_hz;
     options.lost_per_thousand = lost_per_thousand;
@@ -86,26 +90,63 @@ int main(int argc, char** argv) {
       spdlog::error("{} camera: {}", options.right ? "right" : "left", status.error().message);
       return 1;
     }
-    auto camera = FakeCamera::start(*library, options);
+  }
+  const auto start_camera = [&](std::size_t i) {
+    if (served[i]) return true;
+    auto camera = FakeCamera::start(*library, wanted[i]);
     if (!camera) {
       spdlog::error("{}", camera.error().message);
-      return 1;
+      return false;
     }
-    served.push_back(std::move(*camera));
+    served[i] = std::move(*camera);
+    std::printf("serving %s camera %s on %s: %zu frames of %dx%d Mono8, loss %.1f per 1000\n",
+                wanted[i].right ? "right" : "left", wanted[i].serial.c_str(), wanted[i].address.c_str(),
+                library->frames().size(), library->width(), library->height(), lost_per_thousand);
+    return true;
+  };
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    if (!start_camera(i)) return 1;
   }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  for (const auto& camera : served) {
-    std::printf("serving %s camera %s on %s: %zu frames of %dx%d Mono8, loss %.1f per 1000\n",
-                camera->options().right ? "right" : "left", camera->options().serial.c_str(),
-                camera->options().address.c_str(), library->frames().size(), library->width(),
-                library->height(), lost_per_thousand);
-  }
   std::printf("ready\n");
   std::fflush(stdout);
+  // Commands on stdin stop and start a camera as if it were unplugged and plugged in again:
+  // "stop left", "start right", "stop" (both), "start" (both).
+  bool commands_open = true;
+  std::string command;
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
   while (!g_stop && (duration_s <= 0 || std::chrono::steady_clock::now() < until)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    pollfd input{STDIN_FILENO, POLLIN, 0};
+    if (!commands_open || poll(&input, 1, 50) <= 0) {
+      if (!commands_open) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      continue;
+    }
+    char c = 0;
+    if (read(STDIN_FILENO, &c, 1) != 1) {
+      commands_open = false;
+      continue;
+    }
+    if (c != '\n') {
+      command += c;
+      continue;
+    }
+    const bool stop = command.rfind("stop", 0) == 0;
+    const bool start = command.rfind("start", 0) == 0;
+    const std::string side =
+        command.substr(command.find(' ') == std::string::npos ? command.size() : command.find(' ') + 1);
+    for (std::size_t i = 0; i < wanted.size(); ++i) {
+      if (!side.empty() && side != (wanted[i].right ? "right" : "left")) continue;
+      if (stop && served[i]) {
+        served[i].reset();
+        std::printf("stopped %s camera\n", wanted[i].right ? "right" : "left");
+      } else if (start) {
+        start_camera(i);
+      }
+    }
+    if (!stop && !start) spdlog::warn("unknown command '{}': use stop|start [left|right]", command);
+    std::fflush(stdout);
+    command.clear();
   }
   served.clear();
   return 0;
