@@ -15,11 +15,28 @@ hal::Error key_error(std::string_view file_name, std::string_view key, std::stri
   return text_error({file_name, 0}, std::string(key) + ": " + std::string(what));
 }
 
-// The matrix under `key` as doubles, `rows` x `cols`, all finite.
-hal::Result<cv::Mat> read_matrix(const cv::FileStorage& storage, const char* key, int rows, int cols,
-                                 std::string_view file_name) {
+// The !!opencv-matrix under `key`, as doubles and all finite. Its rows, cols and data are checked before
+// OpenCV reads it, so that a corrupt size cannot make it allocate gigabytes.
+hal::Result<cv::Mat> decode_matrix(const cv::FileStorage& storage, const char* key,
+                                   std::string_view file_name) {
+  constexpr int kMaxSide = 16;
   const cv::FileNode node = storage[key];
   if (node.empty()) return tl::unexpected(key_error(file_name, key, "missing"));
+  const cv::FileNode rows = node["rows"];
+  const cv::FileNode cols = node["cols"];
+  const cv::FileNode data = node["data"];
+  if (!node.isMap() || !rows.isInt() || !cols.isInt() || !data.isSeq()) {
+    return tl::unexpected(key_error(file_name, key, "not a !!opencv-matrix with rows, cols and data"));
+  }
+  const int row_count = static_cast<int>(rows);
+  const int col_count = static_cast<int>(cols);
+  if (row_count < 1 || col_count < 1 || row_count > kMaxSide || col_count > kMaxSide ||
+      data.size() != static_cast<std::size_t>(row_count * col_count)) {
+    return tl::unexpected(key_error(file_name, key,
+                                    "rows " + std::to_string(row_count) + " x cols " +
+                                        std::to_string(col_count) + " does not fit its " +
+                                        std::to_string(data.size()) + " values"));
+  }
   cv::Mat matrix;
   try {
     node >> matrix;
@@ -30,13 +47,21 @@ hal::Result<cv::Mat> read_matrix(const cv::FileStorage& storage, const char* key
     return tl::unexpected(key_error(file_name, key, "not a single-channel !!opencv-matrix"));
   }
   matrix.convertTo(matrix, CV_64F);
-  if (matrix.rows != rows || matrix.cols != cols) {
+  if (!cv::checkRange(matrix)) return tl::unexpected(key_error(file_name, key, "holds NaN or infinity"));
+  return matrix;
+}
+
+// The matrix under `key`, which must be `rows` x `cols`.
+hal::Result<cv::Mat> read_matrix(const cv::FileStorage& storage, const char* key, int rows, int cols,
+                                 std::string_view file_name) {
+  auto matrix = decode_matrix(storage, key, file_name);
+  if (!matrix) return matrix;
+  if (matrix->rows != rows || matrix->cols != cols) {
     return tl::unexpected(key_error(file_name, key,
                                     "expected " + std::to_string(rows) + "x" + std::to_string(cols) +
-                                        ", found " + std::to_string(matrix.rows) + "x" +
-                                        std::to_string(matrix.cols)));
+                                        ", found " + std::to_string(matrix->rows) + "x" +
+                                        std::to_string(matrix->cols)));
   }
-  if (!cv::checkRange(matrix)) return tl::unexpected(key_error(file_name, key, "holds NaN or infinity"));
   return matrix;
 }
 
@@ -54,19 +79,12 @@ hal::Result<hal::CameraIntrinsics> read_camera(const cv::FileStorage& storage, c
                                                std::string_view file_name) {
   auto k = read_matrix(storage, k_key, 3, 3, file_name);
   if (!k) return tl::unexpected(k.error());
-  const cv::FileNode d_node = storage[d_key];
-  if (d_node.empty()) return tl::unexpected(key_error(file_name, d_key, "missing"));
-  cv::Mat d;
-  try {
-    d_node >> d;
-  } catch (const cv::Exception& error) {
-    return tl::unexpected(key_error(file_name, d_key, std::string("not a matrix: ") + error.err));
-  }
-  if (d.empty() || d.channels() != 1 || (d.rows != 1 && d.cols != 1) || (d.total() != 4 && d.total() != 5)) {
+  auto d_matrix = decode_matrix(storage, d_key, file_name);
+  if (!d_matrix) return tl::unexpected(d_matrix.error());
+  const cv::Mat& d = *d_matrix;
+  if ((d.rows != 1 && d.cols != 1) || (d.total() != 4 && d.total() != 5)) {
     return tl::unexpected(key_error(file_name, d_key, "expected 4 or 5 coefficients k1 k2 p1 p2 [k3]"));
   }
-  d.convertTo(d, CV_64F);
-  if (!cv::checkRange(d)) return tl::unexpected(key_error(file_name, d_key, "holds NaN or infinity"));
 
   const cv::Mat& m = *k;
   if (!(m.at<double>(0, 0) > 0 && m.at<double>(1, 1) > 0)) {

@@ -58,6 +58,16 @@ TEST(OpenCvStereoCalibration, NanAndGarbageAreErrors) {
   ASSERT_FALSE(empty);
 }
 
+TEST(OpenCvStereoCalibration, AMatrixSizeThatDoesNotFitItsDataIsRefusedBeforeReading) {
+  std::string text = opencv_calibration_text();
+  const std::size_t k1 = text.find("K1");
+  text.replace(text.find("rows: 3", k1), 7, "rows: 100000000");
+  auto calibration = parse_opencv_stereo_calibration(text, "stereo.yaml");
+  ASSERT_FALSE(calibration);
+  EXPECT_EQ(calibration.error().message,
+            "stereo.yaml: K1: rows 100000000 x cols 3 does not fit its 9 values");
+}
+
 TEST(OpenCvStereoCalibration, LoadsFromAFile) {
   testing::TempFolder temp;
   testing::write_file(temp.path() / "stereo.yaml", opencv_calibration_text());
