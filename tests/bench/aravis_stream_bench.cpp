@@ -99,6 +99,7 @@ void BM_StereoStream1241x376At30Fps(benchmark::State& state) {
   state.counters["unmatched"] =
       static_cast<double>(statistics.pairing.unmatched_left + statistics.pairing.unmatched_right);
   state.counters["overflow_pairs"] = static_cast<double>(statistics.pairing.overflow_pairs);
+  state.counters["backlog_drops"] = static_cast<double>(statistics.pairing.backlog_drops);
   state.counters["driver_cpu_percent_of_one_core"] = 100.0 * cpu / wall;
 }
 BENCHMARK(BM_StereoStream1241x376At30Fps)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

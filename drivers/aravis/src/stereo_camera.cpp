@@ -121,6 +121,7 @@ class AravisStereoCamera::Impl final : public FrameSink {
     }
     std::lock_guard lock(mutex_);
     statistics.pairing.overflow_pairs = overflow_pairs_;
+    statistics.pairing.backlog_drops = inbox_overflow_;
     return statistics;
   }
 
@@ -216,7 +217,7 @@ hal::CameraStatistics AravisStereoCamera::statistics() const {
   out.frames = rig.pairing.pairs - rig.pairing.overflow_pairs;
   out.drops = rig.left.incomplete + rig.left.timed_out + rig.left.other_failures + rig.right.incomplete +
               rig.right.timed_out + rig.right.other_failures + rig.pairing.unmatched_left +
-              rig.pairing.unmatched_right + rig.pairing.overflow_pairs;
+              rig.pairing.unmatched_right + rig.pairing.overflow_pairs + rig.pairing.backlog_drops;
   out.errors = rig.left.losses + rig.right.losses;
   return out;
 }

@@ -29,10 +29,11 @@ struct CameraStreamStatistics {
 };
 
 struct PairingStatistics {
-  std::uint64_t pairs = 0;  // pairs handed to receive()
+  std::uint64_t pairs = 0;  // pairs made; overflow_pairs of them were dropped before receive() took them
   std::uint64_t unmatched_left = 0;
   std::uint64_t unmatched_right = 0;
   std::uint64_t overflow_pairs = 0;  // pairs dropped because nobody called receive() in time
+  std::uint64_t backlog_drops = 0;   // frames dropped because the pairing thread fell behind
 };
 
 struct RigStatistics {
