@@ -13,3 +13,11 @@ ravon_add_test(vo_tests
     stereo_odometry_test.cpp
     temporal_tracker_test.cpp
   LINKS vo_test_synthetic ravon::vo)
+
+# Runs the real data in ../shared/data (skipped without it); ~2 s in a normal build.
+ravon_add_test(vo_data_tests SOURCES data_regression_test.cpp
+  LINKS ravon::vo ravon::mocks_dataset ravon_trajectory_tools LABELS data)
+
+# Renders ~156 frames with Mesa's llvmpipe (~10 s in a normal build; label sim).
+ravon_add_test(vo_sim_tests SOURCES sim_track_test.cpp
+  LINKS ravon::vo ravon::mocks_sim ravon_trajectory_tools LABELS sim)

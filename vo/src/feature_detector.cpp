@@ -13,49 +13,59 @@ FeatureDetector::FeatureDetector(const DetectorParams& params, cv::Size image_si
   cell_count_.resize(static_cast<std::size_t>(cell_cols_ * cell_rows_));
   cell_points_.resize(cell_count_.size() * kPerCell);
   candidates_.reserve(static_cast<std::size_t>(size_.area() / 8 + 1));
-  response_.create(size_, CV_32F);
+  response_ = cv::Mat::zeros(size_, CV_32F);
   row_sums_.resize(static_cast<std::size_t>(9 * size_.width));
+  products_.resize(static_cast<std::size_t>(3 * size_.width));
 }
 
 void FeatureDetector::compute_response(const ImagePyramid& pyramid) {
+  response_.setTo(0);
+  compute_response(pyramid, cv::Rect(0, 0, size_.width, size_.height));
+}
+
+void FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect area) {
   // The pyramid stores image and derivative levels interleaved; [1] holds level 0's (Ix, Iy) as CV_16SC2.
   const cv::Mat& derivatives = pyramid.levels()[1];
-  const int w = size_.width, h = size_.height;
+  // Rows and columns one beyond `area` feed its 3x3 sums; the outermost image pixels stay 0.
+  const int x0 = std::max(0, area.x - 1), x1 = std::min(size_.width, area.x + area.width + 1);
+  const int y0 = std::max(0, area.y - 1), y1 = std::min(size_.height, area.y + area.height + 1);
+  if (y1 - y0 < 3 || x1 - x0 < 3) return;
+  const int n = x1 - x0;
   const float k = static_cast<float>(params_.harris_k);
-  response_.setTo(0);
+  // Per row: the tensor products, then their horizontal 3-sums (plain loops, so they vectorise).
   auto sum_row = [&](int y, float* out) {
-    const short* d = derivatives.ptr<short>(y);
-    float* a = out;
-    float* b = out + w;
-    float* c = out + 2 * w;
-    float pa = 0, pb = 0, pc = 0, qa = 0, qb = 0, qc = 0;
-    for (int x = 0; x < w; ++x) {
-      const float ix = d[2 * x], iy = d[2 * x + 1];
-      const float xa = ix * ix, xb = ix * iy, xc = iy * iy;
-      if (x >= 2) {
-        a[x - 1] = pa + qa + xa;
-        b[x - 1] = pb + qb + xb;
-        c[x - 1] = pc + qc + xc;
-      }
-      pa = qa, pb = qb, pc = qc;
-      qa = xa, qb = xb, qc = xc;
+    const short* d = derivatives.ptr<short>(y) + 2 * x0;
+    float* xx = products_.data();
+    float* xy = xx + n;
+    float* yy = xy + n;
+    for (int i = 0; i < n; ++i) {
+      const float ix = d[2 * i], iy = d[2 * i + 1];
+      xx[i] = ix * ix;
+      xy[i] = ix * iy;
+      yy[i] = iy * iy;
+    }
+    for (int c = 0; c < 3; ++c) {
+      const float* in = products_.data() + c * n;
+      float* o = out + c * n;
+      for (int i = 1; i < n - 1; ++i) o[i] = in[i - 1] + in[i] + in[i + 1];
     }
   };
-  const std::size_t stride = static_cast<std::size_t>(3 * w);
-  sum_row(0, row_sums_.data());
-  sum_row(1, row_sums_.data() + stride);
-  for (int y = 1; y < h - 1; ++y) {
-    sum_row(y + 1, row_sums_.data() + static_cast<std::size_t>((y + 1) % 3) * stride);
-    const float* r0 = row_sums_.data() + static_cast<std::size_t>((y - 1) % 3) * stride;
-    const float* r1 = row_sums_.data() + static_cast<std::size_t>(y % 3) * stride;
-    const float* r2 = row_sums_.data() + static_cast<std::size_t>((y + 1) % 3) * stride;
-    float* out = response_.ptr<float>(y);
-    for (int x = 1; x < w - 1; ++x) {
-      const float sa = r0[x] + r1[x] + r2[x];
-      const float sb = r0[x + w] + r1[x + w] + r2[x + w];
-      const float sc = r0[x + 2 * w] + r1[x + 2 * w] + r2[x + 2 * w];
+  const std::size_t stride = static_cast<std::size_t>(3 * n);
+  auto row = [&](int y) { return row_sums_.data() + static_cast<std::size_t>(y % 3) * stride; };
+  sum_row(y0, row(y0));
+  sum_row(y0 + 1, row(y0 + 1));
+  for (int y = y0 + 1; y < y1 - 1; ++y) {
+    sum_row(y + 1, row(y + 1));
+    const float* r0 = row(y - 1);
+    const float* r1 = row(y);
+    const float* r2 = row(y + 1);
+    float* out = response_.ptr<float>(y) + x0;
+    for (int i = 1; i < n - 1; ++i) {
+      const float sa = r0[i] + r1[i] + r2[i];
+      const float sb = r0[i + n] + r1[i + n] + r2[i + n];
+      const float sc = r0[i + 2 * n] + r1[i + 2 * n] + r2[i + 2 * n];
       const float trace = sa + sc;
-      out[x] = sa * sc - sb * sb - k * trace * trace;
+      out[i] = sa * sc - sb * sb - k * trace * trace;
     }
   }
 }
@@ -68,6 +78,16 @@ int FeatureDetector::bucket_of(cv::Point2f p) const {
       static_cast<int>(p.y * static_cast<float>(params_.bucket_rows) / static_cast<float>(size_.height)), 0,
       params_.bucket_rows - 1);
   return row * params_.bucket_cols + col;
+}
+
+cv::Rect FeatureDetector::bucket_rect(int bucket) const {
+  const int col = bucket % params_.bucket_cols, row = bucket / params_.bucket_cols;
+  const int border = std::max(params_.border_px, 1);
+  const int x0 = std::max(border, col * size_.width / params_.bucket_cols);
+  const int x1 = std::min(size_.width - border, (col + 1) * size_.width / params_.bucket_cols);
+  const int y0 = std::max(border, row * size_.height / params_.bucket_rows);
+  const int y1 = std::min(size_.height - border, (row + 1) * size_.height / params_.bucket_rows);
+  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
 bool FeatureDetector::far_from_taken(cv::Point2f p) const {
@@ -95,12 +115,8 @@ void FeatureDetector::take(cv::Point2f p) {
 }
 
 void FeatureDetector::fill_bucket(int bucket, int wanted, float threshold, std::vector<cv::Point2f>& points) {
-  const int col = bucket % params_.bucket_cols, row = bucket / params_.bucket_cols;
-  const int border = std::max(params_.border_px, 1);
-  const int x0 = std::max(border, col * size_.width / params_.bucket_cols);
-  const int x1 = std::min(size_.width - border, (col + 1) * size_.width / params_.bucket_cols);
-  const int y0 = std::max(border, row * size_.height / params_.bucket_rows);
-  const int y1 = std::min(size_.height - border, (row + 1) * size_.height / params_.bucket_rows);
+  const cv::Rect area = bucket_rect(bucket);
+  const int x0 = area.x, x1 = area.x + area.width, y0 = area.y, y1 = area.y + area.height;
   candidates_.clear();
   for (int y = y0; y < y1; ++y) {
     const float* above = response_.ptr<float>(y - 1);
@@ -141,9 +157,17 @@ int FeatureDetector::refill(const ImagePyramid& pyramid, std::vector<cv::Point2f
   for (int fill : bucket_fill_) any_wanted = any_wanted || fill < params_.features_per_bucket;
   if (!any_wanted) return 0;
 
-  compute_response(pyramid);
+  // The response only where buckets want corners; the threshold is relative to the strongest there.
   double max_response = 0;
-  cv::minMaxLoc(response_, nullptr, &max_response);
+  for (int b = 0; b < bucket_count(); ++b) {
+    if (bucket_fill_[static_cast<std::size_t>(b)] >= params_.features_per_bucket) continue;
+    const cv::Rect area = bucket_rect(b);
+    // One pixel more on each side, for the local-maximum test at the bucket's edge.
+    compute_response(pyramid, cv::Rect(area.x - 1, area.y - 1, area.width + 2, area.height + 2));
+    double bucket_max = 0;
+    cv::minMaxLoc(response_(area), nullptr, &bucket_max);
+    max_response = std::max(max_response, bucket_max);
+  }
   if (!(max_response > 0)) return 0;
   const float threshold = static_cast<float>(max_response * params_.quality_level);
   const std::size_t before = points.size();

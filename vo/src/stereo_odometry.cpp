@@ -77,12 +77,13 @@ StepResult StereoOdometry::step(const hal::StereoFrame& frame, const MotionPrior
   return step(view(frame.left.image), view(frame.right.image), frame.sequence, prior);
 }
 
-bool StereoOdometry::is_blank(const cv::Mat& image) const {
-  // Every fourth row is plenty to tell a black or blinded frame.
+double StereoOdometry::sparse_mean(const cv::Mat& image, double* stddev) {
+  // Every fourth row is plenty to tell a black or blinded frame, or a change of exposure.
   const cv::Mat sparse(image.rows / 4, image.cols, image.type(), image.data, image.step[0] * 4);
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(sparse, mean, stddev);
-  return stddev[0] < params_.failure.min_image_stddev;
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(sparse, mean, deviation);
+  if (stddev != nullptr) *stddev = deviation[0];
+  return mean[0];
 }
 
 StepResult StereoOdometry::fail(FailureReason reason, Clock::time_point start) {
@@ -104,6 +105,8 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
   report_.times = {};
   report_.tracks.clear();
   report_.new_keyframe = false;
+  report_.failure = FailureReason::kNone;
+  report_.gain_correction = 1.0;
   report_.prior_distrusted = false;
   report_.features = report_.tracked = report_.stereo_matched = report_.inliers = report_.hypotheses_scored =
       0;
@@ -119,7 +122,12 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
       left_raw.rows != geometry.height) {
     return fail(FailureReason::kSizeMismatch, start);
   }
-  if (is_blank(left_raw) || is_blank(right_raw)) return fail(FailureReason::kBlankImage, start);
+  double left_stddev = 0, right_stddev = 0;
+  const double left_mean = sparse_mean(left_raw, &left_stddev);
+  sparse_mean(right_raw, &right_stddev);
+  if (left_stddev < params_.failure.min_image_stddev || right_stddev < params_.failure.min_image_stddev) {
+    return fail(FailureReason::kBlankImage, start);
+  }
   if (has_previous_ && cv::norm(left_raw, previous_raw_, cv::NORM_INF) == 0) {
     return fail(FailureReason::kIdenticalFrames, start);
   }
@@ -127,6 +135,16 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
   has_previous_ = true;
 
   rectifier_.rectify(left_raw, right_raw, left_, right_);
+  // LK assumes constant brightness: after an exposure or gain change, scale both images back to the
+  // keyframe's brightness (both cameras share the exposure, so stereo matching is unaffected).
+  const double gain = has_keyframe_ && left_mean > 1 ? key_mean_ / left_mean : 1.0;
+  report_.gain_correction = gain;
+  if (std::abs(gain - 1.0) > params_.failure.gain_tolerance) {
+    left_.convertTo(left_gain_, CV_8U, gain);
+    right_.convertTo(right_gain_, CV_8U, gain);
+    left_ = left_gain_;
+    right_ = right_gain_;
+  }
   report_.times.rectify_ms = ms_since(mark);
   left_pyramid_.build(left_, params_.tracker);
   right_pyramid_.build(right_, params_.tracker);
@@ -139,14 +157,32 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
     report_.features = static_cast<int>(key_points_.size());
     report_.ok = true;
     report_.new_keyframe = true;
-    return finish(Eigen::Isometry3d::Identity(), start);
+    const StepResult first = finish(Eigen::Isometry3d::Identity(), start);
+    has_velocity_ = false;  // no motion seen yet
+    return first;
   }
 
   report_.features = static_cast<int>(key_points_.size());
   seeds_.clear();
   prior_disparity_.clear();
-  if (prior != nullptr) seed_from_prior(*prior);
-  tracker_.track(key_pyramid_, left_pyramid_, key_points_, seeds_, current_points_, tracked_);
+  // Seed the search: with the caller's prior, else with the last motion (constant velocity), which
+  // lets the tracker start on a shallower pyramid. If that loses most tracks, search unseeded.
+  int track_levels = -1;
+  if (prior != nullptr) {
+    seed_from_prior(*prior);
+  } else if (has_velocity_) {
+    MotionPrior velocity;
+    velocity.camera_delta = last_delta_;
+    seed_from_prior(velocity);
+    track_levels = params_.tracker.guided_levels;
+  }
+  tracker_.track(key_pyramid_, left_pyramid_, key_points_, seeds_, current_points_, tracked_, track_levels);
+  if (track_levels >= 0 &&
+      2 * std::count(tracked_.begin(), tracked_.end(), 1) < static_cast<long>(tracked_.size())) {
+    seeds_.clear();
+    prior_disparity_.clear();
+    tracker_.track(key_pyramid_, left_pyramid_, key_points_, seeds_, current_points_, tracked_);
+  }
   report_.times.track_ms = ms_since(mark);
   match_tracked();
   report_.times.stereo_ms = ms_since(mark);
@@ -154,7 +190,9 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
 
   Eigen::Isometry3d key_to_current;
   const bool estimated = estimate(key_to_current);
+  mark = Clock::now();
   if (!estimated) {
+    has_velocity_ = false;
     const FailureReason reason =
         correspondences_.size() < static_cast<std::size_t>(params_.failure.min_inliers)
             ? FailureReason::kTooFewFeatures
@@ -183,6 +221,8 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
     result.camera_pose = camera_pose_;
     result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
     result.camera_delta = delta;
+    last_delta_ = delta;
+    has_velocity_ = true;
     return result;
   }
   return finish(key_to_current, start);
@@ -192,6 +232,8 @@ StepResult StereoOdometry::finish(const Eigen::Isometry3d& key_to_current, Clock
   StepResult result;
   result.ok = true;
   result.camera_delta = key_to_current * key_to_previous_.inverse();
+  last_delta_ = result.camera_delta;
+  has_velocity_ = true;
   key_to_previous_ = key_to_current;
   camera_pose_ = key_pose_ * key_to_current.inverse();
   result.camera_pose = camera_pose_;
@@ -373,6 +415,7 @@ void StereoOdometry::start_keyframe(std::size_t kept) {
     key_has_stereo_[kept + k] = match_ok_[k];
   }
   key_pyramid_.swap(left_pyramid_);
+  key_mean_ = sparse_mean(left_, nullptr);
   has_keyframe_ = true;
 }
 

@@ -25,10 +25,10 @@ void run_lk(const ImagePyramid& from_pyramid, const ImagePyramid& to_pyramid,
 
 void TemporalTracker::track(const ImagePyramid& previous, const ImagePyramid& current,
                             std::span<const cv::Point2f> from, std::span<const cv::Point2f> initial,
-                            std::vector<cv::Point2f>& to, std::vector<std::uint8_t>& ok) {
+                            std::vector<cv::Point2f>& to, std::vector<std::uint8_t>& ok, int levels) {
   const bool seeded = initial.size() == from.size();
   to.assign(seeded ? initial.begin() : from.begin(), seeded ? initial.end() : from.end());
-  run_lk(previous, current, from, to, ok, error_, params_, params_.levels);
+  run_lk(previous, current, from, to, ok, error_, params_, levels < 0 ? params_.levels : levels);
   back_.assign(from.begin(), from.end());
   run_lk(current, previous, to, back_, back_ok_, error_, params_, params_.check_levels);
   const float limit2 = static_cast<float>(params_.forward_backward_px * params_.forward_backward_px);

@@ -22,6 +22,8 @@ class FeatureDetector {
   // The Harris response of the pyramid's base level (for tests and overlays).
   const cv::Mat& response() const { return response_; }
   void compute_response(const ImagePyramid& pyramid);
+  // The corner area of a bucket (inside the image margin).
+  cv::Rect bucket_rect(int bucket) const;
 
   int bucket_of(cv::Point2f p) const;
   int bucket_count() const { return params_.bucket_cols * params_.bucket_rows; }
@@ -33,6 +35,7 @@ class FeatureDetector {
   };
   bool far_from_taken(cv::Point2f p) const;
   void take(cv::Point2f p);
+  void compute_response(const ImagePyramid& pyramid, cv::Rect area);
   void fill_bucket(int bucket, int wanted, float threshold, std::vector<cv::Point2f>& points);
 
   static constexpr int kPerCell = 4;
@@ -45,6 +48,7 @@ class FeatureDetector {
   std::vector<cv::Point2f> cell_points_;  // kPerCell slots per cell
   std::vector<Candidate> candidates_;
   std::vector<float> row_sums_;  // three rows of horizontally summed Ix^2, IxIy, Iy^2
+  std::vector<float> products_;  // one row of Ix^2, IxIy, Iy^2
 };
 
 }  // namespace ravon::vo

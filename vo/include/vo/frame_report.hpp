@@ -48,13 +48,14 @@ struct FrameReport {
   FailureReason failure = FailureReason::kNone;
   bool new_keyframe = false;
   bool prior_distrusted = false;  // the track filter judged the motion prior wrong: this step is vision-only
-  int features = 0;  // in the reference frame
+  int features = 0;               // in the reference frame
   int tracked = 0;
   int stereo_matched = 0;  // tracked and with a 3D point at both times
   int inliers = 0;
   int hypotheses_scored = 0;
   double reprojection_rms_px = 0;
   double disparity_offset_px = 0;
+  double gain_correction = 1;  // the brightness factor applied to match the keyframe
   StageTimes times;
   std::vector<TrackReport> tracks;
 };

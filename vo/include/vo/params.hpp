@@ -62,6 +62,7 @@ struct KeyframeParams {
 struct FailureParams {
   int min_inliers = 12;
   double min_image_stddev = 2.0;  // grey levels; below it the frame is black or blinded
+  double gain_tolerance = 0.04;   // brightness changes beyond this share are compensated
 };
 
 struct OdometryParams {

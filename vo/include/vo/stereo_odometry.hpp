@@ -66,7 +66,7 @@ class StereoOdometry {
 
   StepResult fail(FailureReason reason, Clock::time_point start);
   StepResult finish(const Eigen::Isometry3d& key_to_current, Clock::time_point start);
-  bool is_blank(const cv::Mat& image) const;
+  static double sparse_mean(const cv::Mat& image, double* stddev);
   void start_keyframe(std::size_t kept);
   void seed_from_prior(const MotionPrior& prior);
   void match_tracked();
@@ -87,7 +87,8 @@ class StereoOdometry {
   TrackFilter* filter_ = nullptr;
   Eigen::Isometry3d vehicle_from_camera_ = Eigen::Isometry3d::Identity();
 
-  cv::Mat left_, right_, previous_raw_;
+  cv::Mat left_, right_, previous_raw_, left_gain_, right_gain_;
+  double key_mean_ = 0;  // the keyframe's mean brightness
   bool has_previous_ = false;
   ImagePyramid key_pyramid_, left_pyramid_, right_pyramid_;
 
@@ -110,6 +111,8 @@ class StereoOdometry {
   Eigen::Isometry3d key_pose_ = Eigen::Isometry3d::Identity();         // world_from_key camera
   Eigen::Isometry3d key_to_previous_ = Eigen::Isometry3d::Identity();  // key points into the previous frame
   Eigen::Isometry3d camera_pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d last_delta_ = Eigen::Isometry3d::Identity();  // the previous step's motion
+  bool has_velocity_ = false;
   FrameReport report_;
 };
 

@@ -16,10 +16,11 @@ class TemporalTracker {
   explicit TemporalTracker(const TrackerParams& params) : params_(params) {}
 
   // Tracks `from` (in `previous`) into `current`. `initial` is empty, or holds one starting position per
-  // point. Writes the tracked positions to `to` and 1/0 per point to `ok`.
+  // point. Writes the tracked positions to `to` and 1/0 per point to `ok`. `levels` < 0 searches the
+  // full pyramid; a good seed needs fewer levels.
   void track(const ImagePyramid& previous, const ImagePyramid& current, std::span<const cv::Point2f> from,
              std::span<const cv::Point2f> initial, std::vector<cv::Point2f>& to,
-             std::vector<std::uint8_t>& ok);
+             std::vector<std::uint8_t>& ok, int levels = -1);
 
  private:
   TrackerParams params_;

@@ -1,0 +1,102 @@
+#include "trajectory_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "mocks/dataset/kitti.hpp"
+#include "mocks/dataset/text.hpp"
+#include "mocks/dataset/trajectory_files.hpp"
+
+namespace ravon::eval {
+namespace {
+
+Eigen::Isometry3d to_eigen(const hal::RigidTransform& t) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = t.rotation[static_cast<std::size_t>(3 * i + j)];
+    m(i, 3) = t.translation[static_cast<std::size_t>(i)];
+  }
+  return m;
+}
+
+}  // namespace
+
+hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file) {
+  auto text = mocks::dataset::read_text_file(file);
+  if (!text) return tl::unexpected(text.error());
+  const auto lines = mocks::dataset::content_lines(*text, mocks::dataset::CommentLines::kSkipHash);
+  if (lines.empty()) {
+    return hal::make_error(hal::ErrorCode::kInvalidData, file.string() + ": no poses in the file");
+  }
+  const std::size_t fields = mocks::dataset::split_whitespace(lines.front().text).size();
+  StampedTrajectory out;
+  if (fields == 12) {
+    auto poses = mocks::dataset::parse_kitti_poses(*text, file.string());
+    if (!poses) return tl::unexpected(poses.error());
+    for (const auto& p : *poses) out.poses.push_back(to_eigen(p));
+    return out;
+  }
+  if (fields == 8) {
+    auto poses = mocks::dataset::parse_tum_trajectory(*text, file.string());
+    if (!poses) return tl::unexpected(poses.error());
+    for (const auto& p : *poses) {
+      out.t_ns.push_back(p.t_ns);
+      out.poses.push_back(to_eigen(p.pose));
+    }
+    return out;
+  }
+  return hal::make_error(hal::ErrorCode::kInvalidData,
+                         file.string() + ":" + std::to_string(lines.front().number) + ": " +
+                             std::to_string(fields) + " fields; a TUM line has 8, a KITTI line 12");
+}
+
+hal::Status write_tum(const std::filesystem::path& file, const std::vector<std::int64_t>& t_ns,
+                      const Trajectory& poses) {
+  std::ofstream out(file);
+  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot open for writing");
+  char line[256];
+  for (std::size_t i = 0; i < poses.size() && i < t_ns.size(); ++i) {
+    const Eigen::Quaterniond q(poses[i].linear());
+    const Eigen::Vector3d t = poses[i].translation();
+    std::snprintf(line, sizeof line, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
+                  static_cast<double>(t_ns[i]) * 1e-9, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+    out << line;
+  }
+  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": write failed");
+  return {};
+}
+
+hal::Status write_kitti(const std::filesystem::path& file, const Trajectory& poses) {
+  std::ofstream out(file);
+  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot open for writing");
+  char number[32];
+  for (const auto& pose : poses) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        std::snprintf(number, sizeof number, "%.9e", pose(r, c));
+        out << number << (r == 2 && c == 3 ? "\n" : " ");
+      }
+    }
+  }
+  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": write failed");
+  return {};
+}
+
+void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth, std::int64_t max_dt_ns,
+               Trajectory& matched_estimate, Trajectory& matched_truth) {
+  matched_estimate.clear();
+  matched_truth.clear();
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < estimate.poses.size() && i < estimate.t_ns.size(); ++i) {
+    const std::int64_t t = estimate.t_ns[i];
+    while (j + 1 < truth.t_ns.size() && std::llabs(truth.t_ns[j + 1] - t) <= std::llabs(truth.t_ns[j] - t))
+      ++j;
+    if (j < truth.t_ns.size() && std::llabs(truth.t_ns[j] - t) <= max_dt_ns) {
+      matched_estimate.push_back(estimate.poses[i]);
+      matched_truth.push_back(truth.poses[j]);
+    }
+  }
+}
+
+}  // namespace ravon::eval

@@ -1,0 +1,28 @@
+#pragma once
+// Trajectory files: TUM ("t x y z qx qy qz qw") and KITTI (3x4 row-major per line), read and written.
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "hal/result.hpp"
+#include "trajectory_metrics.hpp"
+
+namespace ravon::eval {
+
+struct StampedTrajectory {
+  std::vector<std::int64_t> t_ns;  // empty for KITTI files, which carry no times
+  Trajectory poses;
+};
+
+// Reads either format, told apart by the number of fields on the first line (8: TUM, 12: KITTI).
+hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file);
+
+hal::Status write_tum(const std::filesystem::path& file, const std::vector<std::int64_t>& t_ns,
+                      const Trajectory& poses);
+hal::Status write_kitti(const std::filesystem::path& file, const Trajectory& poses);
+
+// Pairs each estimated pose with the truth pose nearest in time (within max_dt_ns); both sorted.
+void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth, std::int64_t max_dt_ns,
+               Trajectory& matched_estimate, Trajectory& matched_truth);
+
+}  // namespace ravon::eval

@@ -1,0 +1,41 @@
+#pragma once
+// Trajectory error metrics (DESIGN.md, Metrics). Both trajectories are re-anchored to start at the
+// identity before comparing; pose i of one is compared with pose i of the other.
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
+
+namespace ravon::eval {
+
+using Trajectory = std::vector<Eigen::Isometry3d>;
+
+struct RelativeError {
+  int pairs = 0;
+  double translation_m = 0;        // mean translational error per pair
+  double translation_percent = 0;  // mean, relative to the true distance of the pair
+  double rotation_deg = 0;
+};
+
+struct SegmentError {  // the KITTI benchmark's 100-800 m segments
+  int segments = 0;
+  double translation_percent = 0;
+  double rotation_deg_per_m = 0;
+};
+
+struct TrajectoryMetrics {
+  int frames = 0;
+  double path_length_m = 0;
+  double end_drift_m = 0;
+  double end_drift_percent = 0;
+  double ate_rmse_m = 0;
+  double mean_deviation_m = 0;
+  RelativeError rpe1, rpe10;
+  std::optional<SegmentError> kitti_segments;  // only when the run holds a 100 m segment
+};
+
+// Compares the first min(size) poses. Needs at least two.
+TrajectoryMetrics evaluate(const Trajectory& estimate, const Trajectory& truth);
+
+RelativeError relative_error(const Trajectory& estimate, const Trajectory& truth, int step);
+
+}  // namespace ravon::eval

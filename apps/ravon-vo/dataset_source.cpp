@@ -1,0 +1,76 @@
+#include <cstdlib>
+
+#include "frame_source.hpp"
+#include "mocks/dataset/image_files.hpp"
+#include "mocks/dataset/stereo_dataset.hpp"
+
+namespace ravon::apps {
+namespace {
+
+Eigen::Isometry3d to_eigen(const hal::RigidTransform& t) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = t.rotation[static_cast<std::size_t>(3 * i + j)];
+    m(i, 3) = t.translation[static_cast<std::size_t>(i)];
+  }
+  return m;
+}
+
+class DatasetSource : public FrameSource {
+ public:
+  explicit DatasetSource(mocks::dataset::StereoDataset dataset) : dataset_(std::move(dataset)) {}
+  const hal::StereoCalibration& calibration() const override { return dataset_.calibration; }
+  TruthFrame truth_frame() const override {
+    return dataset_.ground_truth_frame == mocks::dataset::GroundTruthFrame::kLeftCamera
+               ? TruthFrame::kLeftCamera
+               : TruthFrame::kVehicle;
+  }
+  std::size_t frame_count() const override { return dataset_.pairs.size(); }
+  std::string description() const override { return dataset_.description; }
+
+  hal::Result<SourceFrame> next() override {
+    if (next_ >= dataset_.pairs.size()) return hal::make_error(hal::ErrorCode::kEndOfStream, "no more pairs");
+    const auto& pair = dataset_.pairs[next_++];
+    const int w = dataset_.calibration.left.width, h = dataset_.calibration.left.height;
+    auto left = left_reader_.read(pair.left_file, w, h);
+    if (!left) return tl::unexpected(left.error());
+    auto right = right_reader_.read(pair.right_file, w, h);
+    if (!right) return tl::unexpected(right.error());
+    SourceFrame frame;
+    frame.stereo.left = {*left, pair.left_stamps, pair.left_frame_id};
+    frame.stereo.right = {*right, pair.right_stamps, pair.right_frame_id};
+    frame.stereo.sequence = pair.sequence;
+    frame.t_ns = pair.left_stamps.device.ticks > 0 ? static_cast<std::int64_t>(pair.left_stamps.device.ticks)
+                                                   : pair.left_stamps.host_arrival.ns;
+    frame.truth = truth_at(frame.t_ns);
+    return frame;
+  }
+
+ private:
+  // The ground-truth pose nearest in time, within 10 ms.
+  std::optional<Eigen::Isometry3d> truth_at(std::int64_t t_ns) {
+    const auto& gt = dataset_.ground_truth;
+    while (truth_index_ + 1 < gt.size() &&
+           std::llabs(gt[truth_index_ + 1].t_ns - t_ns) <= std::llabs(gt[truth_index_].t_ns - t_ns)) {
+      ++truth_index_;
+    }
+    if (truth_index_ >= gt.size() || std::llabs(gt[truth_index_].t_ns - t_ns) > 10'000'000)
+      return std::nullopt;
+    return to_eigen(gt[truth_index_].pose);
+  }
+
+  mocks::dataset::StereoDataset dataset_;
+  mocks::dataset::ImageFileReader left_reader_, right_reader_;
+  std::size_t next_ = 0;
+  std::size_t truth_index_ = 0;
+};
+
+}  // namespace
+
+hal::Result<std::unique_ptr<FrameSource>> open_dataset(const std::filesystem::path& folder) {
+  auto dataset = mocks::dataset::load_stereo_dataset(folder);
+  if (!dataset) return tl::unexpected(dataset.error());
+  return std::make_unique<DatasetSource>(std::move(*dataset));
+}
+
+}  // namespace ravon::apps
