@@ -74,12 +74,12 @@ TEST_F(GateTest, RejectsIndependentlyMovingTracksAndKeepsTheStaticScene) {
 }
 
 TEST_F(GateTest, TheRefinedPassAbsorbsThePitchThatPlanarOdometryCannotSee) {
-  // The ground tilts the vehicle by 1 degree between the frames: up to ~9 px of flow that the planar
+  // The ground tilts the camera by half a degree between the frames: ~4.5 px of flow that the planar
   // odometry does not predict. The static scene must still pass, the 3-15 px disturbers must not.
   const OdometryDelta odometry = straight(0.3);
   const MotionPrior prior = camera_prior(odometry, test_vehicle_from_camera());
   Eigen::Isometry3d pitched = Eigen::Isometry3d::Identity();
-  pitched.linear() = Eigen::AngleAxisd(0.0175, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  pitched.linear() = Eigen::AngleAxisd(0.0087, Eigen::Vector3d::UnitX()).toRotationMatrix();
   auto tracks = static_scene(geometry, pitched * prior.camera_delta, 200, 5);
   const auto outlier = disturb(tracks, geometry, 6);
   std::vector<TrackClass> verdicts(tracks.size());

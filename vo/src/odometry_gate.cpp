@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "vo/flow_prediction.hpp"
+#include "vo/rigid_solver.hpp"
 
 namespace ravon::vo {
 namespace {
@@ -28,12 +29,14 @@ OdometryGate::OdometryGate(const GateParams& gate, const OdometryParams& odometr
                            const StereoGeometry& geometry)
     : params_(gate),
       ransac_(consensus_params(odometry, gate), geometry),
-      refiner_(odometry.refine, geometry) {
+      refiner_(odometry.refine, geometry),
+      rng_(gate.seed) {
   const std::size_t capacity =
       static_cast<std::size_t>(odometry.detector.bucket_cols * odometry.detector.bucket_rows *
                                odometry.detector.features_per_bucket) *
       2;
   flags_.reserve(capacity);
+  candidates_.reserve(capacity);
   cells_.reserve(static_cast<std::size_t>(gate.distrust_grid * gate.distrust_grid));
 }
 
@@ -75,6 +78,45 @@ double OdometryGate::mahalanobis2(const Eigen::Isometry3d& motion, const MotionP
   return xi.dot(prior.covariance.ldlt().solve(xi));
 }
 
+Eigen::Isometry3d OdometryGate::best_compatible_hypothesis(std::span<const Correspondence> correspondences,
+                                                           std::span<const TrackClass> verdicts,
+                                                           const MotionPrior& prior,
+                                                           const StereoGeometry& geometry) {
+  candidates_.clear();
+  for (std::size_t k = 0; k < correspondences.size(); ++k) {
+    if (verdicts[k] == TrackClass::kConsistent) candidates_.push_back(static_cast<std::uint32_t>(k));
+  }
+  const double threshold2 = params_.hypothesis_inlier_px * params_.hypothesis_inlier_px;
+  const auto support = [&](const Eigen::Isometry3d& motion) {
+    int count = 0;
+    for (const std::uint32_t k : candidates_) {
+      if (reprojection_error2(geometry, correspondences[k], motion, 0, 4 * threshold2) <= threshold2) ++count;
+    }
+    return count;
+  };
+  Eigen::Isometry3d best = prior.camera_delta;
+  int best_support = support(best);
+  if (candidates_.size() < 3) return best;
+  std::uniform_int_distribution<std::size_t> pick(0, candidates_.size() - 1);
+  for (int h = 0; h < params_.hypotheses; ++h) {
+    std::array<Eigen::Vector3d, 3> from, to;
+    for (int j = 0; j < 3; ++j) {
+      const Correspondence& c = correspondences[candidates_[pick(rng_)]];
+      from[static_cast<std::size_t>(j)] = c.previous_point;
+      to[static_cast<std::size_t>(j)] = c.current_point;
+    }
+    Eigen::Isometry3d motion;
+    if (!solve_rigid(from, to, {}, motion)) continue;
+    if (mahalanobis2(motion, prior) > params_.max_refine_mahalanobis2) continue;
+    const int n = support(motion);
+    if (n > best_support) {
+      best_support = n;
+      best = motion;
+    }
+  }
+  return best;
+}
+
 int OdometryGate::spread_cells(std::span<const Correspondence> correspondences,
                                const StereoGeometry& geometry) {
   const int grid = params_.distrust_grid;
@@ -98,20 +140,31 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
   outcome_.consistent = gate(correspondences, prior.camera_delta, prior.covariance, geometry, verdicts);
   const Eigen::Matrix<double, 6, 6> exact = Eigen::Matrix<double, 6, 6>::Zero();
 
-  // Pass 2: refine on what the odometry accepted; use it when it stays within the odometry's uncertainty.
+  // Pass 2: refine on what the odometry accepted, gate tightly around the result and refine again on what
+  // that keeps; use it when it stays within the odometry's uncertainty.
   if (params_.refine && outcome_.consistent >= params_.min_refine_tracks) {
-    flags_.resize(correspondences.size());
-    for (std::size_t k = 0; k < correspondences.size(); ++k) {
-      flags_[k] = verdicts[k] == TrackClass::kConsistent ? 1 : 0;
+    Eigen::Isometry3d motion = best_compatible_hypothesis(correspondences, verdicts, prior, geometry);
+    int consistent = gate(correspondences, motion, exact, geometry, verdicts);
+    bool ok = consistent >= params_.min_refine_tracks;
+    for (int pass = 0; pass < params_.refine_passes && ok; ++pass) {
+      flags_.resize(correspondences.size());
+      for (std::size_t k = 0; k < correspondences.size(); ++k) {
+        flags_[k] = verdicts[k] == TrackClass::kConsistent ? 1 : 0;
+      }
+      const RefineResult refined = refiner_.refine(correspondences, flags_, motion, 0, false);
+      ok = refined.ok && refined.motion.matrix().allFinite();
+      if (!ok) break;
+      motion = refined.motion;
+      consistent = gate(correspondences, motion, exact, geometry, verdicts);
+      ok = consistent >= params_.min_refine_tracks;
     }
-    const RefineResult refined = refiner_.refine(correspondences, flags_, prior.camera_delta, 0, false);
-    if (refined.ok && refined.motion.matrix().allFinite() &&
-        mahalanobis2(refined.motion, prior) <= params_.max_refine_mahalanobis2) {
+    if (ok && mahalanobis2(motion, prior) <= params_.max_refine_mahalanobis2) {
       outcome_.refined = true;
-      outcome_.consistent = gate(correspondences, refined.motion, exact, geometry, verdicts);
+      outcome_.consistent = consistent;
       outcome_.wrong = outcome_.tracks - outcome_.consistent;
       return;
     }
+    outcome_.consistent = gate(correspondences, prior.camera_delta, prior.covariance, geometry, verdicts);
   }
 
   // The odometry and the tracks it accepted disagree, or it accepted too few: look for the motion most

@@ -7,8 +7,9 @@
 //    variance that the prior's covariance (which grows with the odometry's own covariance and the sample's
 //    age, see camera_prior) and the landmark's depth uncertainty put on the predicted position, plus the
 //    tracking noise.
-// 2. Odometry-anchored refinement: the motion is refined on the coarse gate's consistent tracks only, so a
-//    disturber can never pull it, and if it stays within the prior's uncertainty every track is gated
+// 2. Odometry-anchored refinement: among the coarse gate's consistent tracks, the 3-point motion with the
+//    most support that the odometry's uncertainty allows is refined on its support, so a disturber can
+//    never pull it far, and if it stays within the prior's uncertainty every track is gated
 //    again around it with only the tracking and depth noise. Planar odometry cannot see the pitch and roll
 //    of rough ground; this pass removes that slack from the gate.
 // 3. Distrust: when pass 2 cannot confirm the odometry (the coarse gate accepted too few tracks, or their
@@ -21,6 +22,7 @@
 //    afresh, so the filter recovers as soon as odometry and vision agree again.
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <random>
 #include <span>
 #include <vector>
 
@@ -39,6 +41,13 @@ struct GateParams {
   // Pass 2
   bool refine = true;
   int min_refine_tracks = 12;
+  int refine_passes = 3;
+  // Pass 2 starts from the 3-point hypothesis (closed form, from the coarse gate's tracks) with the most
+  // support among those the odometry's uncertainty allows, so a disturber inside the coarse gate cannot
+  // pull the start.
+  int hypotheses = 200;
+  double hypothesis_inlier_px = 2.0;
+  std::uint64_t seed = 7;
   double max_refine_mahalanobis2 = 22.5;  // chi^2(6) at 0.999: the refined motion must fit the prior
   // Distrust of the odometry
   double distrust_max_consistent_fraction = 0.4;
@@ -78,6 +87,9 @@ class OdometryGate : public TrackFilter {
            std::span<TrackClass> verdicts) const;
   double mahalanobis2(const Eigen::Isometry3d& motion, const MotionPrior& prior) const;
   // The grid cells that the correspondences flagged in flags_ cover in the current image.
+  Eigen::Isometry3d best_compatible_hypothesis(std::span<const Correspondence> correspondences,
+                                               std::span<const TrackClass> verdicts, const MotionPrior& prior,
+                                               const StereoGeometry& geometry);
   int spread_cells(std::span<const Correspondence> correspondences, const StereoGeometry& geometry);
 
   GateParams params_;
@@ -85,6 +97,8 @@ class OdometryGate : public TrackFilter {
   PoseRefiner refiner_;
   GateOutcome outcome_;
   std::vector<std::uint8_t> flags_;
+  std::vector<std::uint32_t> candidates_;
+  std::mt19937_64 rng_;
   std::vector<int> cells_;
 };
 

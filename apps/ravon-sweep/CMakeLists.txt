@@ -1,0 +1,13 @@
+# ravon-sweep: the disturber sweep (issue 9): drift, ATE, failures and wrong-flow precision/recall against
+# disturber coverage, with the odometry filter off and on, on the simulated world.
+add_library(ravon_sweep_core STATIC sim_odometry.cpp sweep_run.cpp sweep_output.cpp)
+ravon_target_defaults(ravon_sweep_core)
+target_include_directories(ravon_sweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ravon_sweep_core PUBLIC ravon::vo ravon::mocks_sim ravon::can ravon::timesync
+  ravon_trajectory_tools opencv_imgcodecs opencv_imgproc)
+
+add_executable(ravon-sweep main.cpp)
+ravon_target_defaults(ravon-sweep)
+# GCC 12 sees a null dereference in CLI11's inlined string splitting (a false positive in the header).
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+target_link_libraries(ravon-sweep PRIVATE ravon_sweep_core CLI11::CLI11 spdlog::spdlog)

@@ -1,0 +1,71 @@
+// ravon-sweep: the disturber sweep of issue 9. Runs each scenario at each disturber coverage, the VO with
+// the odometry filter off (vision only) and on (vision + wheel prediction), and prints one table; writes
+// it as sweep.csv and sweep.png (end-point drift against coverage) into the output folder.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "sweep_output.hpp"
+#include "sweep_run.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Disturber sweep: VO drift, ATE, failures and wrong-flow precision/recall against disturber "
+      "coverage, odometry filter off and on, on the simulated world"};
+  std::vector<std::string> scenarios{"track20", "loop"};
+  std::vector<double> coverages{0, 10, 25, 40, 60};
+  std::uint64_t seed = 1;
+  std::string output = "sweep-out";
+  int width = 640, height = 480;
+  app.add_option("--scenario", scenarios, "scenarios: track20, loop, stop, slip")->capture_default_str();
+  app.add_option("--coverage", coverages, "disturber coverages in percent of the image")
+      ->capture_default_str();
+  app.add_option("--seed", seed, "the simulated world's seed")->capture_default_str();
+  app.add_option("--width", width, "image width (the rig's focal length scales with it)")
+      ->capture_default_str();
+  app.add_option("--height", height, "image height")->capture_default_str();
+  app.add_option("--output", output, "folder for sweep.csv and sweep.png")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<ravon::sweep::CellResult> cells;
+  for (const std::string& name : scenarios) {
+    auto scenario = ravon::mocks::sim::scenario_from_name(name);
+    if (!scenario) {
+      spdlog::error("--scenario {}: {}", name, scenario.error().message);
+      return 2;
+    }
+    for (const double coverage : coverages) {
+      if (coverage < 0 || coverage > 100) {
+        spdlog::error("--coverage {}: must lie in 0..100", coverage);
+        return 2;
+      }
+      ravon::sweep::RunOptions options{
+          .scenario = *scenario, .seed = seed, .coverage = coverage / 100, .width = width, .height = height};
+      spdlog::info("running {} at {}% coverage", name, coverage);
+      auto cell = ravon::sweep::run_cell(options);
+      if (!cell) {
+        spdlog::error("{} at {}%: {}", name, coverage, cell.error().message);
+        return 1;
+      }
+      cells.push_back(*cell);
+    }
+  }
+  ravon::sweep::print_table(std::cout, cells);
+  std::error_code error;
+  std::filesystem::create_directories(output, error);
+  if (error) {
+    spdlog::error("--output {}: {}", output, error.message());
+    return 1;
+  }
+  for (const auto& status : {ravon::sweep::write_csv(output + "/sweep.csv", cells),
+                             ravon::sweep::write_plot(output + "/sweep.png", cells)}) {
+    if (!status) {
+      spdlog::error("{}", status.error().message);
+      return 1;
+    }
+  }
+  std::cout << "wrote " << output << "/sweep.csv and " << output << "/sweep.png\n";
+  return 0;
+}

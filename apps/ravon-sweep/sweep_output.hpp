@@ -1,0 +1,17 @@
+#pragma once
+// The sweep's table: printed, written as CSV, and drawn as a plot of end-point drift against coverage.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "hal/result.hpp"
+#include "sweep_run.hpp"
+
+namespace ravon::sweep {
+
+void print_table(std::ostream& out, const std::vector<CellResult>& cells);
+hal::Status write_csv(const std::string& path, const std::vector<CellResult>& cells);
+// One panel per scenario: end-point drift (%) against target coverage (%), one line per mode.
+hal::Status write_plot(const std::string& path, const std::vector<CellResult>& cells);
+
+}  // namespace ravon::sweep

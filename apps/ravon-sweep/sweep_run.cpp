@@ -1,0 +1,174 @@
+#include "sweep_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "mocks/sim/flow_truth.hpp"
+#include "mocks/sim/world.hpp"
+#include "sim_odometry.hpp"
+#include "trajectory_metrics.hpp"
+#include "vo/odometry_gate.hpp"
+#include "vo/stereo_odometry.hpp"
+
+namespace ravon::sweep {
+namespace {
+
+constexpr double kWrongFlowPx = 2.0;  // the definition of truly wrong flow
+
+// One VO run with the bookkeeping the scores need.
+struct Mode {
+  explicit Mode(vo::StereoOdometry vo_odometry) : odometry(std::move(vo_odometry)) {}
+  vo::StereoOdometry odometry;
+  std::optional<mocks::sim::GroundTruthFrame> key_truth;  // the truth of the VO's current keyframe
+  Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> vehicle_poses;
+  std::vector<double> step_ms;
+  ModeResult result;
+};
+
+bool restarts_keyframe(const vo::FrameReport& r) {
+  return r.new_keyframe || r.failure == vo::FailureReason::kTooFewFeatures ||
+         r.failure == vo::FailureReason::kTooFewInliers;
+}
+
+void score_tracks(Mode& mode, const mocks::sim::GroundTruthFrame& current,
+                  const hal::CameraIntrinsics& pinhole, bool filtered) {
+  if (!mode.key_truth) return;
+  const vo::FrameReport& report = mode.odometry.report();
+  for (const vo::TrackReport& t : report.tracks) {
+    bool rejected = false;
+    if (filtered) {
+      if (t.classification == vo::TrackClass::kUnclassified) continue;
+      rejected = t.classification == vo::TrackClass::kWrongFlow;
+    } else {
+      if (t.status != vo::TrackStatus::kInlier && t.status != vo::TrackStatus::kOutlier) continue;
+      rejected = t.status == vo::TrackStatus::kOutlier;
+    }
+    const auto motion = mocks::sim::pixel_motion(*mode.key_truth, current, pinhole,
+                                                 Eigen::Vector2d(t.previous.x, t.previous.y));
+    if (!motion) continue;
+    ++mode.result.scored_tracks;
+    const bool on_disturber = motion->object_id != 0;
+    const bool moved_on_its_own = on_disturber && motion->true_in_front && motion->ego_in_front &&
+                                  (motion->true_position - motion->ego_position).norm() > kWrongFlowPx;
+    const Eigen::Vector2d measured(t.current.x, t.current.y);
+    const bool measured_inconsistent =
+        !motion->ego_in_front || (measured - motion->ego_position).norm() > kWrongFlowPx;
+    if (moved_on_its_own) {
+      ++mode.result.truly_wrong;
+      if (rejected) ++mode.result.wrong_rejected;
+    }
+    if (rejected) {
+      ++mode.result.rejected;
+      if (on_disturber || measured_inconsistent) ++mode.result.rejected_truly_bad;
+    }
+  }
+}
+
+void finish(Mode& mode, const std::vector<Eigen::Isometry3d>& truth) {
+  const eval::TrajectoryMetrics m = eval::evaluate(mode.vehicle_poses, truth);
+  mode.result.frames = m.frames;
+  mode.result.path_length_m = m.path_length_m;
+  mode.result.end_drift_percent = m.end_drift_percent;
+  mode.result.ate_m = m.ate_rmse_m;
+  if (!mode.step_ms.empty()) {
+    auto mid = mode.step_ms.begin() + static_cast<std::ptrdiff_t>(mode.step_ms.size() / 2);
+    std::nth_element(mode.step_ms.begin(), mid, mode.step_ms.end());
+    mode.result.median_step_ms = *mid;
+  }
+}
+
+}  // namespace
+
+hal::Result<CellResult> run_cell(const RunOptions& options) {
+  mocks::sim::SimConfig config;
+  config.seed = options.seed;
+  config.scenario = options.scenario;
+  config.disturbers.coverage = options.coverage;
+  const double scale = static_cast<double>(options.width) / config.rig.width;
+  config.rig.width = options.width;
+  config.rig.height = options.height;
+  config.rig.fx *= scale;
+  config.rig.fy *= scale;
+  config.rig.cx = (options.width - 1) / 2.0;
+  config.rig.cy = (options.height - 1) / 2.0;
+  auto world = mocks::sim::SimWorld::create(config);
+  if (!world) return tl::unexpected(world.error());
+  auto wheels = SimOdometry::create(**world);
+  if (!wheels) return tl::unexpected(wheels.error());
+  auto off_vo = vo::StereoOdometry::create((*world)->calibration());
+  auto on_vo = vo::StereoOdometry::create((*world)->calibration());
+  if (!off_vo) return tl::unexpected(off_vo.error());
+  if (!on_vo) return tl::unexpected(on_vo.error());
+  Mode off(std::move(*off_vo));
+  Mode on(std::move(*on_vo));
+  vo::OdometryGate gate(vo::GateParams{}, vo::OdometryParams{}, on.odometry.geometry());
+  on.odometry.set_track_filter(&gate);
+  const hal::CameraIntrinsics& pinhole = (*world)->calibration().left;
+
+  CellResult cell;
+  cell.options = options;
+  std::vector<Eigen::Isometry3d> truth;
+  std::optional<Eigen::Isometry3d> first_vehicle;
+  double coverage_sum = 0;
+  for (std::size_t i = 0;; ++i) {
+    auto frame = (*world)->next_frame();
+    if (!frame) {
+      if (frame.error().code == hal::ErrorCode::kEndOfStream) break;
+      return tl::unexpected(frame.error());
+    }
+    const auto& t = frame->truth;
+    if (!first_vehicle) first_vehicle = t.world_from_vehicle;
+    truth.push_back(first_vehicle->inverse() * t.world_from_vehicle);
+    coverage_sum += t.disturber_share;
+
+    std::optional<vo::MotionPrior> prior;
+    if (i > 0) {
+      if (auto delta = wheels->delta((*world)->frame_true_ns(i - 1), t.true_ns)) {
+        prior = vo::camera_prior(*delta, on.odometry.vehicle_from_camera());
+      }
+    }
+    for (Mode* mode : {&off, &on}) {
+      const bool filtered = mode == &on;
+      const vo::StepResult step = mode->odometry.step(frame->stereo, filtered && prior ? &*prior : nullptr);
+      const vo::FrameReport& report = mode->odometry.report();
+      mode->step_ms.push_back(report.times.total_ms);
+      Eigen::Isometry3d delta = step.camera_delta;
+      if (i > 0 && !step.ok) {
+        ++mode->result.failures;
+        // DESIGN.md step 8: where vision fails, the odometry carries the pose (filter-on mode only).
+        if (filtered && prior) delta = prior->camera_delta;
+      }
+      mode->camera_pose = mode->camera_pose * delta.inverse();
+      const Eigen::Isometry3d& vfc = mode->odometry.vehicle_from_camera();
+      mode->vehicle_poses.push_back(vfc * mode->camera_pose * vfc.inverse());
+      score_tracks(*mode, t, pinhole, filtered);
+      if (filtered) {
+        const auto state = (*world)->trajectory().at(t.true_ns);
+        const bool slipping = state.slip > 0.05 || state.spin_mps > 0.05;
+        if (slipping) ++mode->result.slip_frames;
+        if (report.prior_distrusted) ++mode->result.distrusted_frames;
+        if (slipping && report.prior_distrusted) ++mode->result.slip_frames_flagged;
+      }
+      if (restarts_keyframe(report)) {
+        mode->key_truth = t;
+        mode->key_truth->depth_m = t.depth_m.clone();
+        mode->key_truth->object_id = t.object_id.clone();
+      }
+    }
+  }
+  if (truth.size() < 2) {
+    return tl::unexpected(
+        hal::Error{hal::ErrorCode::kInvalidData, "the scenario rendered fewer than 2 frames"});
+  }
+  cell.measured_coverage = coverage_sum / static_cast<double>(truth.size());
+  finish(off, truth);
+  finish(on, truth);
+  cell.off = off.result;
+  cell.on = on.result;
+  return cell;
+}
+
+}  // namespace ravon::sweep

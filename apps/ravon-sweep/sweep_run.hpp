@@ -1,0 +1,47 @@
+#pragma once
+// One sweep cell: a scenario at one disturber coverage, driven once, with the VO run twice on the same
+// frames: vision only (filter off) and with the wheel-odometry prediction and gate (filter on).
+#include <cstdint>
+#include <string>
+
+#include "hal/result.hpp"
+#include "mocks/sim/config.hpp"
+
+namespace ravon::sweep {
+
+struct RunOptions {
+  mocks::sim::Scenario scenario = mocks::sim::Scenario::kTrack20;
+  std::uint64_t seed = 1;
+  double coverage = 0;
+  int width = 640;  // the rig is scaled to this size (fx with it)
+  int height = 480;
+};
+
+struct ModeResult {
+  int frames = 0;
+  double path_length_m = 0;
+  double end_drift_percent = 0;
+  double ate_m = 0;
+  int failures = 0;  // frames where the VO step failed (odometry bridged them in filter-on mode)
+  // Wrong-flow classification against the simulator (filter on: the gate; filter off: RANSAC's outliers).
+  long scored_tracks = 0, truly_wrong = 0, wrong_rejected = 0, rejected = 0, rejected_truly_bad = 0;
+  double recall() const {
+    return truly_wrong > 0 ? static_cast<double>(wrong_rejected) / static_cast<double>(truly_wrong) : 1.0;
+  }
+  double precision() const {
+    return rejected > 0 ? static_cast<double>(rejected_truly_bad) / static_cast<double>(rejected) : 1.0;
+  }
+  // The odometry distrust (filter on only): frames where the simulator slips or spins the wheels.
+  int slip_frames = 0, slip_frames_flagged = 0, distrusted_frames = 0;
+  double median_step_ms = 0;
+};
+
+struct CellResult {
+  RunOptions options;
+  double measured_coverage = 0;  // mean disturber share of the left image
+  ModeResult off, on;
+};
+
+hal::Result<CellResult> run_cell(const RunOptions& options);
+
+}  // namespace ravon::sweep

@@ -1,0 +1,63 @@
+// The disturber sweep on a short run: track20 at 320x240, 0 % and 25 % disturber coverage, filter off and
+// on (about 15-20 s in a RelWithDebInfo build on the 2-core VM).
+#include <gtest/gtest.h>
+
+#include "sweep_run.hpp"
+
+namespace {
+
+using ravon::sweep::CellResult;
+using ravon::sweep::RunOptions;
+
+CellResult run(double coverage) {
+  const RunOptions options{.scenario = ravon::mocks::sim::Scenario::kTrack20,
+                           .seed = 1,
+                           .coverage = coverage,
+                           .width = 320,
+                           .height = 240};
+  auto cell = ravon::sweep::run_cell(options);
+  EXPECT_TRUE(cell) << (cell ? "" : cell.error().message);
+  return cell ? *cell : CellResult{};
+}
+
+class SweepRegression : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    clean_ = new CellResult(run(0));
+    disturbed_ = new CellResult(run(0.25));
+  }
+  static void TearDownTestSuite() {
+    delete clean_;
+    delete disturbed_;
+  }
+  static CellResult* clean_;
+  static CellResult* disturbed_;
+};
+CellResult* SweepRegression::clean_ = nullptr;
+CellResult* SweepRegression::disturbed_ = nullptr;
+
+TEST_F(SweepRegression, WithoutDisturbersTheFilterCostsNoAccuracy) {
+  EXPECT_GT(clean_->on.frames, 100);
+  EXPECT_LT(clean_->on.end_drift_percent, 2.0);
+  EXPECT_LT(clean_->on.end_drift_percent, 1.5 * clean_->off.end_drift_percent + 0.2);
+  EXPECT_EQ(clean_->on.failures, 0);
+}
+
+TEST_F(SweepRegression, WithDisturbersTheFilterBeatsVisionOnlyAndRejectsMostlyTrueWrongFlow) {
+  EXPECT_GT(disturbed_->measured_coverage, 0.15);
+  EXPECT_EQ(disturbed_->on.failures, 0);
+  EXPECT_LT(disturbed_->on.end_drift_percent, disturbed_->off.end_drift_percent);
+  EXPECT_LT(disturbed_->on.ate_m, disturbed_->off.ate_m);
+  EXPECT_GE(disturbed_->on.precision(), 0.90);
+}
+
+// The issue's targets at 25 % coverage. They are not met yet (see the sweep report): the gate misses
+// disturbers that move slowly enough to sit inside the odometry's slack, and the drift stays far above
+// 1.5 x the clean run. Run with --gtest_also_run_disabled_tests to measure.
+TEST_F(SweepRegression, DISABLED_IssueTargetsAt25PercentCoverage) {
+  EXPECT_GE(disturbed_->on.recall(), 0.95);
+  EXPECT_GE(disturbed_->on.precision(), 0.90);
+  EXPECT_LE(disturbed_->on.end_drift_percent, 1.5 * clean_->on.end_drift_percent);
+}
+
+}  // namespace
