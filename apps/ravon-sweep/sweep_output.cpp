@@ -14,16 +14,17 @@ constexpr const char* kHeader =
     "scenario,seed,coverage_target,coverage_measured,mode,frames,path_m,end_drift_percent,ate_m,failures,"
     "wrong_flow_recall,wrong_flow_precision,truly_wrong_tracks,rejected_tracks,slip_frames,slip_frames_"
     "flagged,"
-    "distrusted_frames,median_step_ms";
+    "distrusted_frames,stuck_frames,stuck_frames_flagged,median_step_ms";
 
 std::string row(const CellResult& c, const char* mode, const ModeResult& m) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%.1f",
+                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%.1f",
                 mocks::sim::to_string(c.options.scenario), static_cast<unsigned long long>(c.options.seed),
                 c.options.coverage, c.measured_coverage, mode, m.frames, m.path_length_m, m.end_drift_percent,
                 m.ate_m, m.failures, m.recall(), m.precision(), m.truly_wrong, m.rejected, m.slip_frames,
-                m.slip_frames_flagged, m.distrusted_frames, m.median_step_ms);
+                m.slip_frames_flagged, m.distrusted_frames, m.stuck_frames, m.stuck_frames_flagged,
+                m.median_step_ms);
   return buffer;
 }
 

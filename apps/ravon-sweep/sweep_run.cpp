@@ -151,6 +151,9 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         if (slipping) ++mode->result.slip_frames;
         if (report.prior_distrusted) ++mode->result.distrusted_frames;
         if (slipping && report.prior_distrusted) ++mode->result.slip_frames_flagged;
+        const bool stuck = state.speed_mps < 0.05 && state.spin_mps > 0.05;
+        if (stuck) ++mode->result.stuck_frames;
+        if (stuck && report.prior_distrusted) ++mode->result.stuck_frames_flagged;
       }
       if (restarts_keyframe(report)) {
         mode->key_truth = t;

@@ -33,6 +33,7 @@ struct ModeResult {
   }
   // The odometry distrust (filter on only): frames where the simulator slips or spins the wheels.
   int slip_frames = 0, slip_frames_flagged = 0, distrusted_frames = 0;
+  int stuck_frames = 0, stuck_frames_flagged = 0;  // standing while the wheels spin
   double median_step_ms = 0;
 };
 

@@ -1,5 +1,5 @@
 // The disturber sweep on a short run: track20 at 320x240, 0 % and 25 % disturber coverage, filter off and
-// on (about 15-20 s in a RelWithDebInfo build on the 2-core VM).
+// on, and the slip scenario (about 40 s in a RelWithDebInfo build on the 2-core VM).
 #include <gtest/gtest.h>
 
 #include "sweep_run.hpp"
@@ -49,6 +49,20 @@ TEST_F(SweepRegression, WithDisturbersTheFilterBeatsVisionOnlyAndRejectsMostlyTr
   EXPECT_LT(disturbed_->on.end_drift_percent, disturbed_->off.end_drift_percent);
   EXPECT_LT(disturbed_->on.ate_m, disturbed_->off.ate_m);
   EXPECT_GE(disturbed_->on.precision(), 0.90);
+}
+
+TEST(SlipRegression, SpinningWheelsOnAStuckVehicleAreFlaggedWithoutFalseAlarmsAndTheDriftHolds) {
+  const RunOptions options{
+      .scenario = ravon::mocks::sim::Scenario::kSlip, .seed = 1, .width = 320, .height = 240};
+  auto cell = ravon::sweep::run_cell(options);
+  ASSERT_TRUE(cell) << cell.error().message;
+  const auto& on = cell->on;
+  ASSERT_GT(on.stuck_frames, 0);
+  EXPECT_GE(on.stuck_frames_flagged, 0.8 * on.stuck_frames);
+  EXPECT_EQ(on.distrusted_frames, on.slip_frames_flagged);  // no frame flagged outside the slip
+  EXPECT_EQ(on.failures, 0);
+  // Vision alone is not fooled by the wheels; the filtered run must stay within 2x of it.
+  EXPECT_LE(on.end_drift_percent, 2 * cell->off.end_drift_percent + 0.1);
 }
 
 // The targets at 25 % coverage. They are not met yet (see the sweep report): the gate misses

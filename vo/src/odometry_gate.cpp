@@ -37,6 +37,7 @@ OdometryGate::OdometryGate(const GateParams& gate, const OdometryParams& odometr
       2;
   flags_.reserve(capacity);
   candidates_.reserve(capacity);
+  scratch_.reserve(capacity);
   cells_.reserve(static_cast<std::size_t>(gate.distrust_grid * gate.distrust_grid));
 }
 
@@ -117,6 +118,21 @@ Eigen::Isometry3d OdometryGate::best_compatible_hypothesis(std::span<const Corre
   return best;
 }
 
+bool OdometryGate::consensus_outweighs_prior(std::span<const Correspondence> correspondences,
+                                             const MotionPrior& prior, const StereoGeometry& geometry) {
+  // Far points fit both motions and say nothing; count only the tracks that fit one of them.
+  scratch_.resize(correspondences.size());
+  gate(correspondences, prior.camera_delta, Eigen::Matrix<double, 6, 6>::Zero(), geometry, scratch_);
+  int consensus_only = 0, prior_only = 0;
+  for (std::size_t k = 0; k < correspondences.size(); ++k) {
+    const bool fits_prior = scratch_[k] == TrackClass::kConsistent;
+    if (flags_[k] && !fits_prior) ++consensus_only;
+    if (!flags_[k] && fits_prior) ++prior_only;
+  }
+  return consensus_only >= params_.distrust_min_consensus &&
+         consensus_only >= params_.distrust_min_consensus_ratio * prior_only;
+}
+
 int OdometryGate::spread_cells(std::span<const Correspondence> correspondences,
                                const StereoGeometry& geometry) {
   const int grid = params_.distrust_grid;
@@ -184,9 +200,7 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
         // The odometry confirms the vision consensus: gate tightly around it.
         outcome_.refined = true;
         outcome_.consistent = gate(correspondences, consensus.motion, exact, geometry, verdicts);
-      } else if (large && outcome_.rejected_consensus >=
-                              params_.distrust_min_consensus_ratio *
-                                  gate(correspondences, prior.camera_delta, exact, geometry, {})) {
+      } else if (large && consensus_outweighs_prior(correspondences, prior, geometry)) {
         outcome_.prior_trusted = false;
         std::fill(verdicts.begin(), verdicts.end(), TrackClass::kUnclassified);
         outcome_.consistent = 0;

@@ -52,7 +52,7 @@ struct GateParams {
   // Distrust of the odometry
   double distrust_max_consistent_fraction = 0.4;
   int distrust_min_consensus = 24;
-  // Consensus tracks per track that the odometry explains exactly (its motion, tracking noise only).
+  // Tracks only the consensus explains per track only the odometry's motion explains (tracking noise only).
   double distrust_min_consensus_ratio = 2.0;
   double distrust_inlier_px = 2.0;
   int distrust_grid = 4;  // the image is cut into grid x grid cells
@@ -90,6 +90,9 @@ class OdometryGate : public TrackFilter {
   Eigen::Isometry3d best_compatible_hypothesis(std::span<const Correspondence> correspondences,
                                                std::span<const TrackClass> verdicts, const MotionPrior& prior,
                                                const StereoGeometry& geometry);
+  // The consensus in flags_ against the tracks that the odometry's motion explains without slack.
+  bool consensus_outweighs_prior(std::span<const Correspondence> correspondences, const MotionPrior& prior,
+                                 const StereoGeometry& geometry);
   int spread_cells(std::span<const Correspondence> correspondences, const StereoGeometry& geometry);
 
   GateParams params_;
@@ -98,6 +101,7 @@ class OdometryGate : public TrackFilter {
   GateOutcome outcome_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint32_t> candidates_;
+  std::vector<TrackClass> scratch_;
   std::mt19937_64 rng_;
   std::vector<int> cells_;
 };
