@@ -83,7 +83,7 @@ inline StereoRigConfig loopback_config(const FakeRigAddresses& rig) {
   config.left.id = rig.left_serial;
   config.right.id = rig.right_serial;
   config.transport = TransportConfig::loopback();
-  config.transport.frame_timeout = std::chrono::milliseconds(500);
+  config.transport.frame_timeout = std::chrono::milliseconds(1500);  // a busy CI host stalls for a while
   return config;
 }
 

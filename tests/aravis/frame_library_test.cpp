@@ -33,8 +33,9 @@ TEST(FrameLibrary, ConsecutiveFrameBoundariesServeConsecutiveFramesWithIncreasin
   const std::int64_t base = 1'700'000'000'000'000'000 / period * period;  // a boundary of the wall clock
   std::uint64_t last_stamp = 0;
   for (std::int64_t k = 0; k < 12; ++k) {
-    // Filled a little after the boundary, as the fake camera's thread is.
-    const ServedFrame served = library.select(base + k * period + 3'000'000, period);
+    // Filled after the boundary, as the fake camera's thread is, sometimes late by most of a period.
+    const ServedFrame served =
+        library.select(base + k * period + (k % 2 == 0 ? 3'000'000 : 45'000'000), period);
     EXPECT_EQ(served.index, static_cast<std::size_t>((base / period + k) % 4));
     if (k > 0) {
       EXPECT_GT(served.device_ns, last_stamp);

@@ -126,7 +126,9 @@ class PacketLoss : public Loopback, public ::testing::WithParamInterface<int> {
  protected:
   FakeRigAddresses addresses() const override {
     const std::string net = "127.0." + std::to_string(10 + GetParam() % 200) + ".";
-    return {net + "1", net + "2", "LOSS-L", "LOSS-R"};
+    // Serials of its own too: a driver that found another test's camera would take control of it.
+    const std::string serial = "LOSS" + std::to_string(GetParam());
+    return {net + "1", net + "2", serial + "-L", serial + "-R"};
   }
 };
 
@@ -134,11 +136,12 @@ TEST_P(PacketLoss, NeverDeliversACorruptedImageAndCountsTheLosses) {
   ChildProcess server = serve(addresses(), source_, "both", {"--loss", std::to_string(GetParam())});
   ASSERT_TRUE(server.running()) << server.output();
   StereoRigConfig config = loopback_config(addresses());
-  // A small region in few large packets, so that whole frames still get through at 5 % packet loss.
+  // A small region, so that whole pairs still get through at 5 % packet loss: in 6 large packets at 5 %,
+  // in 24 small ones at 1 % (so that some 700 packets sent make a loss all but certain).
   const Roi roi{64, 32, 256, 128};
   for (CameraConfig* camera : {&config.left, &config.right}) {
     camera->roi = roi;
-    camera->packet_size = 9000;
+    camera->packet_size = GetParam() >= 50 ? 9000 : 1500;
   }
   config.transport.frame_timeout = 3s;
   auto camera = AravisStereoCamera::open(config);

@@ -80,7 +80,9 @@ hal::Result<FrameLibrary> FrameLibrary::read(hal::StereoCamera& source, std::siz
 }
 
 ServedFrame FrameLibrary::select(std::int64_t wall_ns, std::int64_t period_ns) const {
-  const std::int64_t tick = (wall_ns + period_ns / 2) / period_ns;
+  // The boundary just passed: a camera fills its buffer after the boundary, late by up to a period when
+  // the host is busy, and never fills twice within one period.
+  const std::int64_t tick = wall_ns / period_ns;
   const auto count = static_cast<std::int64_t>(frames_.size());
   const std::int64_t index = tick % count;
   const std::int64_t cycle = tick / count;

@@ -64,7 +64,7 @@ class Configurator {
     ErrorSlot error;
     gint x = 0, y = 0;
     arv_camera_get_region(camera_, &x, &y, &accepted.width, &accepted.height, error.out());
-    if (error) return refused("region", "(read back)", error.message());
+    if (error) return failed("region", "(read back)", error);
     return accepted;
   }
 
@@ -73,6 +73,15 @@ class Configurator {
                                      const std::string& why) const {
     return hal::make_error(hal::ErrorCode::kConfig,
                            label_ + ": " + setting + " " + value + " refused: " + why);
+  }
+  // An Aravis error while setting a value: a refusal, or (kIo) a camera that did not answer.
+  tl::unexpected<hal::Error> failed(const std::string& setting, const std::string& value,
+                                    ErrorSlot& error) const {
+    if (error.transport_failure()) {
+      return hal::make_error(hal::ErrorCode::kIo,
+                             label_ + ": " + setting + " " + value + " not applied: " + error.message());
+    }
+    return refused(setting, value, error.message());
   }
 
   hal::Result<hal::PixelFormat> pixel_format(const std::string& name) {
@@ -96,7 +105,7 @@ class Configurator {
     g_free(static_cast<gpointer>(available));
     if (!found) return refused("pixel format", "'" + name + "'", "the camera offers " + offered);
     arv_camera_set_pixel_format_from_string(camera_, name.c_str(), error.out());
-    if (error) return refused("pixel format", "'" + name + "'", error.message());
+    if (error) return failed("pixel format", "'" + name + "'", error);
     const char* now = arv_camera_get_pixel_format_as_string(camera_, error.out());
     if (error || now == nullptr || name != now) {
       return refused("pixel format", "'" + name + "'",
@@ -113,9 +122,9 @@ class Configurator {
     arv_camera_get_sensor_size(camera_, &sensor_width, &sensor_height, error.out());
     if (error) return refused("ROI", value, "sensor size unreadable: " + error.message());
     arv_camera_get_width_bounds(camera_, &min_width, &max_width, error.out());
-    if (error) return refused("ROI", value, error.message());
+    if (error) return failed("ROI", value, error);
     arv_camera_get_height_bounds(camera_, &min_height, &max_height, error.out());
-    if (error) return refused("ROI", value, error.message());
+    if (error) return failed("ROI", value, error);
     const std::string limits = "the sensor is " + std::to_string(sensor_width) + "x" +
                                std::to_string(sensor_height) + ", width " + std::to_string(min_width) + ".." +
                                std::to_string(max_width) + ", height " + std::to_string(min_height) + ".." +
@@ -125,10 +134,10 @@ class Configurator {
       return refused("ROI", value, "out of range: " + limits);
     }
     arv_camera_set_region(camera_, roi.x, roi.y, roi.width, roi.height, error.out());
-    if (error) return refused("ROI", value, error.message());
+    if (error) return failed("ROI", value, error);
     gint x = 0, y = 0, width = 0, height = 0;
     arv_camera_get_region(camera_, &x, &y, &width, &height, error.out());
-    if (error) return refused("ROI", value, error.message());
+    if (error) return failed("ROI", value, error);
     if (x != roi.x || y != roi.y || width != roi.width || height != roi.height) {
       return refused("ROI", value,
                      "the camera reads back " + std::to_string(width) + "x" + std::to_string(height) + "+" +
@@ -144,7 +153,7 @@ class Configurator {
         return refused("exposure", "auto", "the camera has no automatic exposure");
       }
       arv_camera_set_exposure_time_auto(camera_, ARV_AUTO_CONTINUOUS, error.out());
-      if (error) return refused("exposure", "auto", error.message());
+      if (error) return failed("exposure", "auto", error);
       return {};
     }
     if (!config.exposure_us) return {};
@@ -156,12 +165,12 @@ class Configurator {
     }
     double min = 0, max = 0;
     arv_camera_get_exposure_time_bounds(camera_, &min, &max, error.out());
-    if (error) return refused("exposure", value, error.message());
+    if (error) return failed("exposure", value, error);
     if (*config.exposure_us < min || *config.exposure_us > max) {
       return refused("exposure", value, "out of range " + number(min) + ".." + number(max) + " us");
     }
     arv_camera_set_exposure_time(camera_, *config.exposure_us, error.out());
-    if (error) return refused("exposure", value, error.message());
+    if (error) return failed("exposure", value, error);
     const double got = arv_camera_get_exposure_time(camera_, error.out());
     if (error || !close_enough(*config.exposure_us, got)) {
       return refused("exposure", value, "the camera reads back " + number(got) + " us");
@@ -176,7 +185,7 @@ class Configurator {
         return refused("gain", "auto", "the camera has no automatic gain");
       }
       arv_camera_set_gain_auto(camera_, ARV_AUTO_CONTINUOUS, error.out());
-      if (error) return refused("gain", "auto", error.message());
+      if (error) return failed("gain", "auto", error);
       return {};
     }
     if (!config.gain) return {};
@@ -187,12 +196,12 @@ class Configurator {
     }
     double min = 0, max = 0;
     arv_camera_get_gain_bounds(camera_, &min, &max, error.out());
-    if (error) return refused("gain", value, error.message());
+    if (error) return failed("gain", value, error);
     if (*config.gain < min || *config.gain > max) {
       return refused("gain", value, "out of range " + number(min) + ".." + number(max));
     }
     arv_camera_set_gain(camera_, *config.gain, error.out());
-    if (error) return refused("gain", value, error.message());
+    if (error) return failed("gain", value, error);
     const double got = arv_camera_get_gain(camera_, error.out());
     if (error || !close_enough(*config.gain, got)) {
       return refused("gain", value, "the camera reads back " + number(got));
@@ -205,7 +214,7 @@ class Configurator {
     if (config.trigger_source) {
       const std::string value = "'" + *config.trigger_source + "'";
       arv_camera_set_trigger(camera_, config.trigger_source->c_str(), error.out());
-      if (error) return refused("trigger source", value, error.message());
+      if (error) return failed("trigger source", value, error);
       const char* got = arv_camera_get_trigger_source(camera_, error.out());
       if (error || got == nullptr || *config.trigger_source != got) {
         return refused("trigger source", value,
@@ -214,17 +223,17 @@ class Configurator {
       return {};
     }
     arv_camera_clear_triggers(camera_, error.out());
-    if (error) return refused("trigger", "off", error.message());
+    if (error) return failed("trigger", "off", error);
     if (!config.frame_rate_hz) return {};
     const std::string value = number(*config.frame_rate_hz) + " Hz";
     double min = 0, max = 0;
     arv_camera_get_frame_rate_bounds(camera_, &min, &max, error.out());
-    if (error) return refused("frame rate", value, error.message());
+    if (error) return failed("frame rate", value, error);
     if (*config.frame_rate_hz < min || *config.frame_rate_hz > max) {
       return refused("frame rate", value, "out of range " + number(min) + ".." + number(max) + " Hz");
     }
     arv_camera_set_frame_rate(camera_, *config.frame_rate_hz, error.out());
-    if (error) return refused("frame rate", value, error.message());
+    if (error) return failed("frame rate", value, error);
     const double got = arv_camera_get_frame_rate(camera_, error.out());
     if (error || !close_enough(*config.frame_rate_hz, got)) {
       return refused("frame rate", value, "the camera reads back " + number(got) + " Hz");
@@ -243,19 +252,19 @@ class Configurator {
     if (config.packet_size) {
       const std::string value = std::to_string(*config.packet_size) + " bytes";
       arv_camera_gv_set_packet_size(camera_, static_cast<gint>(*config.packet_size), error.out());
-      if (error) return refused("packet size", value, error.message());
+      if (error) return failed("packet size", value, error);
       const guint got = arv_camera_gv_get_packet_size(camera_, error.out());
       if (error || got != *config.packet_size) {
         return refused("packet size", value, "the camera reads back " + std::to_string(got));
       }
     } else {
       arv_camera_gv_auto_packet_size(camera_, error.out());
-      if (error) return refused("packet size", "auto", error.message());
+      if (error) return failed("packet size", "auto", error);
     }
     if (config.inter_packet_delay_ns) {
       const std::string value = std::to_string(*config.inter_packet_delay_ns) + " ns";
       arv_camera_gv_set_packet_delay(camera_, *config.inter_packet_delay_ns, error.out());
-      if (error) return refused("inter-packet delay", value, error.message());
+      if (error) return failed("inter-packet delay", value, error);
       const gint64 got = arv_camera_gv_get_packet_delay(camera_, error.out());
       if (error ||
           !close_enough(static_cast<double>(*config.inter_packet_delay_ns), static_cast<double>(got))) {

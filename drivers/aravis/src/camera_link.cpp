@@ -268,8 +268,10 @@ void CameraLink::run() {
         std::lock_guard lock(statistics_mutex_);
         ++statistics_.losses;
       }
-      close_session(true);
+      // Reported before the teardown: releasing a vanished GigE device waits for its control channel
+      // to time out.
       state_ = ConnectionState::kLost;
+      close_session(true);
       first_attempt = true;  // the first retry comes at once; the backoff grows from the second
     }
   }

@@ -13,7 +13,8 @@ std::int64_t pairing_time_ns(const hal::CameraFrame& frame, PairingClock clock) 
   }
   const std::uint64_t seconds = device.ticks / device.ticks_per_second;
   const std::uint64_t rest = device.ticks % device.ticks_per_second;
-  return static_cast<std::int64_t>(seconds * 1'000'000'000u + rest * 1'000'000'000u / device.ticks_per_second);
+  return static_cast<std::int64_t>(seconds * 1'000'000'000u +
+                                   rest * 1'000'000'000u / device.ticks_per_second);
 }
 
 FramePairer::Pending::Pending(int capacity) : slots_(static_cast<std::size_t>(std::max(capacity, 1))) {}

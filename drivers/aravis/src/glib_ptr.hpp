@@ -35,6 +35,13 @@ class ErrorSlot {
     adopt();
     return error_ ? std::string(error_->message) : std::string();
   }
+  // The camera did not answer (or the link failed), as opposed to refusing a value.
+  bool transport_failure() {
+    adopt();
+    if (!error_ || error_->domain != ARV_DEVICE_ERROR) return false;
+    return error_->code == ARV_DEVICE_ERROR_TIMEOUT || error_->code == ARV_DEVICE_ERROR_TRANSFER_ERROR ||
+           error_->code == ARV_DEVICE_ERROR_NOT_CONNECTED || error_->code == ARV_DEVICE_ERROR_PROTOCOL_ERROR;
+  }
 
  private:
   void adopt() {

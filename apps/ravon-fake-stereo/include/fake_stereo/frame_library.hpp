@@ -33,7 +33,7 @@ class FrameLibrary {
   // The median step between the source's stamps: the rate the source was recorded at.
   std::int64_t source_period_ns() const { return source_period_ns_; }
 
-  // The frame for the frame boundary nearest `wall_ns` on a camera with period `period_ns`.
+  // The frame for the last frame boundary at or before `wall_ns` on a camera with period `period_ns`.
   ServedFrame select(std::int64_t wall_ns, std::int64_t period_ns) const;
   // The inverse for a receiver: which frame carries this device stamp, if any.
   std::optional<std::size_t> frame_for_stamp(std::uint64_t device_ns) const;
