@@ -26,9 +26,21 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "image width (the rig's focal length scales with it)")
       ->capture_default_str();
   app.add_option("--height", height, "image height")->capture_default_str();
+  std::string overlays;
+  app.add_option("--overlays", overlays,
+                 "folder to save the filter-on flow overlay of every frame as PNG (kept flow blue, rejected "
+                 "yellow); off when empty");
   app.add_option("--output", output, "folder for sweep.csv and sweep.png")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
+  if (!overlays.empty()) {
+    std::error_code made;
+    std::filesystem::create_directories(overlays, made);
+    if (made) {
+      spdlog::error("--overlays {}: {}", overlays, made.message());
+      return 1;
+    }
+  }
   std::vector<ravon::sweep::CellResult> cells;
   for (const std::string& name : scenarios) {
     auto scenario = ravon::mocks::sim::scenario_from_name(name);
@@ -41,8 +53,12 @@ int main(int argc, char** argv) {
         spdlog::error("--coverage {}: must lie in 0..100", coverage);
         return 2;
       }
-      ravon::sweep::RunOptions options{
-          .scenario = *scenario, .seed = seed, .coverage = coverage / 100, .width = width, .height = height};
+      ravon::sweep::RunOptions options{.scenario = *scenario,
+                                       .seed = seed,
+                                       .coverage = coverage / 100,
+                                       .width = width,
+                                       .height = height,
+                                       .overlay_dir = overlays};
       spdlog::info("running {} at {}% coverage", name, coverage);
       auto cell = ravon::sweep::run_cell(options);
       if (!cell) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include "mocks/sim/world.hpp"
 #include "sim_odometry.hpp"
 #include "trajectory_metrics.hpp"
+#include "vo/flow_overlay.hpp"
 #include "vo/odometry_gate.hpp"
 #include "vo/stereo_odometry.hpp"
 
@@ -113,6 +116,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   std::vector<Eigen::Isometry3d> truth;
   std::optional<Eigen::Isometry3d> first_vehicle;
   double coverage_sum = 0;
+  cv::Mat overlay;
   for (std::size_t i = 0;; ++i) {
     auto frame = (*world)->next_frame();
     if (!frame) {
@@ -154,6 +158,19 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         const bool stuck = state.speed_mps < 0.05 && state.spin_mps > 0.05;
         if (stuck) ++mode->result.stuck_frames;
         if (stuck && report.prior_distrusted) ++mode->result.stuck_frames_flagged;
+      }
+      if (filtered && !options.overlay_dir.empty()) {
+        const hal::Image& image = frame->stereo.left.image;
+        const cv::Mat left(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
+                           image.stride());
+        vo::draw_flow_overlay(left, report, overlay);
+        char name[96];
+        std::snprintf(name, sizeof name, "/%s_cov%02d_%05zu.png", mocks::sim::to_string(options.scenario),
+                      static_cast<int>(std::lround(100 * options.coverage)), i);
+        if (!cv::imwrite(options.overlay_dir + name, overlay)) {
+          return tl::unexpected(
+              hal::Error{hal::ErrorCode::kIo, "cannot write " + options.overlay_dir + name});
+        }
       }
       if (restarts_keyframe(report)) {
         mode->key_truth = t;

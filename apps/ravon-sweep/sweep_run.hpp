@@ -15,6 +15,7 @@ struct RunOptions {
   double coverage = 0;
   int width = 640;  // the rig is scaled to this size (fx with it)
   int height = 480;
+  std::string overlay_dir;  // when set, the filter-on flow overlay of every frame is saved there as PNG
 };
 
 struct ModeResult {
