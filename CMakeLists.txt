@@ -38,5 +38,10 @@ add_subdirectory(mocks)
 add_subdirectory(apps)
 add_subdirectory(tests)
 
+# The TSan preset builds only what its tests (label "threaded") need.
+get_property(threaded_tests GLOBAL PROPERTY RAVON_THREADED_TESTS)
+add_custom_target(ravon_threaded_tests)
+add_dependencies(ravon_threaded_tests ${threaded_tests})
+
 # Dependencies point down (DESIGN.md): a layer that links what it must not fails the configure step.
 ravon_check_layer_rules()
