@@ -1,27 +1,13 @@
-// The rig YAML reader: any text either parses and is walked strictly, or is refused with a message.
+// The rig YAML loader (parse_rig): any text either becomes a RigConfig or is refused with a message.
 #include <cstdint>
-#include <string>
+#include <cstdlib>
+#include <string_view>
 
-#include "rig/yaml_section.hpp"
+#include "rig/rig_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  auto node = ravon::rig::parse_yaml(text, "fuzz.yaml");
-  if (!node) return 0;
-  auto errors = std::make_shared<ravon::rig::YamlErrors>("fuzz.yaml");
-  ravon::rig::YamlSection top(*node, "", errors);
-  auto cameras = top.sequence("cameras");
-  for (auto& camera : cameras) {
-    std::string serial;
-    double rate = 0;
-    camera.required("serial", serial);
-    camera.optional("rate", rate);
-    camera.finish();
-  }
-  auto wheels = top.section("wheels");
-  std::vector<double> radii;
-  wheels.optional("radii", radii);
-  wheels.finish();
-  top.finish();
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  auto rig = ravon::rig::parse_rig(text, "fuzz.yaml", "/rigs");
+  if (!rig && rig.error().message.empty()) std::abort();  // a refusal must say why
   return 0;
 }

@@ -36,8 +36,10 @@ std::string YamlErrors::joined() const {
 
 YamlSection::YamlSection(YAML::Node node, std::string path, std::shared_ptr<YamlErrors> errors)
     : node_(std::move(node)), path_(std::move(path)), errors_(std::move(errors)) {
-  if (node_ && !node_.IsNull() && !node_.IsMap())
+  if (node_ && !node_.IsNull() && !node_.IsMap()) {
     errors_->add(node_.Mark(), path_.empty() ? "(top)" : path_, "expected a map of keys");
+    keys_unavailable_ = true;
+  }
 }
 
 bool YamlSection::has(const std::string& key) const {
@@ -54,10 +56,15 @@ void YamlSection::error(const std::string& key, const std::string& what) {
   errors_->add(node.Mark(), child_path(key), what);
 }
 
+void YamlSection::error(const std::string& what) {
+  errors_->add(node_.Mark(), path_.empty() ? "(top)" : path_, what);
+}
+
 YAML::Node YamlSection::child(const std::string& key, bool required) {
   consumed_.insert(key);
   if (!has(key)) {
-    if (required) errors_->add(node_.Mark(), child_path(key), "required key is missing");
+    if (required && !keys_unavailable_)
+      errors_->add(node_.Mark(), child_path(key), "required key is missing");
     return YAML::Node(YAML::NodeType::Undefined);
   }
   const YAML::Node& map = node_;  // const lookup: the non-const operator[] would insert the key
@@ -66,7 +73,9 @@ YAML::Node YamlSection::child(const std::string& key, bool required) {
 
 YamlSection YamlSection::section(const std::string& key, bool required) {
   YAML::Node node = child(key, required);
-  return YamlSection(node ? node : YAML::Node(YAML::NodeType::Null), child_path(key), errors_);
+  YamlSection nested(node ? node : YAML::Node(YAML::NodeType::Null), child_path(key), errors_);
+  nested.keys_unavailable_ = nested.keys_unavailable_ || !node || keys_unavailable_;
+  return nested;
 }
 
 std::vector<YamlSection> YamlSection::sequence(const std::string& key, bool required) {

@@ -3,6 +3,7 @@
 // error names the file, the line and the key path ("rig.yaml:12:5: cameras.left.rate: expected a number").
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -54,25 +55,28 @@ class YamlSection {
   const std::string& path() const { return path_; }
   YAML::Mark mark() const { return node_.Mark(); }
 
+  // Both return whether a value was read into `value` (absent or refused: false, value unchanged).
   template <typename T>
-  void required(const std::string& key, T& value) {
-    read(key, value, true);
+  bool required(const std::string& key, T& value) {
+    return read(key, value, true);
   }
   template <typename T>
-  void optional(const std::string& key, T& value) {
-    read(key, value, false);
+  bool optional(const std::string& key, T& value) {
+    return read(key, value, false);
   }
   // A nested map; an absent optional section reads as empty (all defaults).
   YamlSection section(const std::string& key, bool required = false);
   // Each element of a sequence that must be maps.
   std::vector<YamlSection> sequence(const std::string& key, bool required = false);
   void error(const std::string& key, const std::string& what);
+  // A problem of this section as a whole (values that do not fit together).
+  void error(const std::string& what);
   // Reports every key of this map that nobody read.
   void finish();
 
  private:
   template <typename T>
-  void read(const std::string& key, T& value, bool required);
+  bool read(const std::string& key, T& value, bool required);
   std::string child_path(const std::string& key) const;
   YAML::Node child(const std::string& key, bool required);
 
@@ -80,17 +84,39 @@ class YamlSection {
   std::string path_;
   std::shared_ptr<YamlErrors> errors_;
   std::set<std::string> consumed_;
+  // The section is absent or not a map, which is reported (or allowed) once: its keys are not missed again.
+  bool keys_unavailable_ = false;
 };
 
 template <typename T>
-void YamlSection::read(const std::string& key, T& value, bool required) {
+bool all_finite(const T& value) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return std::isfinite(value);
+  } else if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
+    return true;
+  } else {
+    for (const auto& element : value)
+      if (!all_finite(element)) return false;
+    return true;
+  }
+}
+
+template <typename T>
+bool YamlSection::read(const std::string& key, T& value, bool required) {
   YAML::Node node = child(key, required);
-  if (!node) return;
+  if (!node) return false;
   try {
-    value = node.as<T>();
+    T read_value = node.as<T>();
+    if (!all_finite(read_value)) {
+      errors_->add(node.Mark(), child_path(key), "expected finite numbers, got '" + YAML::Dump(node) + "'");
+      return false;
+    }
+    value = std::move(read_value);
+    return true;
   } catch (const YAML::Exception&) {
     errors_->add(node.Mark(), child_path(key),
                  "expected " + expected_type<T>() + ", got '" + YAML::Dump(node) + "'");
+    return false;
   }
 }
 

@@ -1,0 +1,58 @@
+# Hardware-in-the-loop bench: the real drivers against devices the project serves on this computer.
+#  - Two fake GigE Vision cameras on loopback, serving the simulated world:
+#      sudo ip addr add 127.0.0.2/8 dev lo; sudo ip addr add 127.0.0.3/8 dev lo
+#      ravon-fake-stereo --source sim --left-address 127.0.0.2 --right-address 127.0.0.3
+#  - The encoder DSP's frames on an SLCAN adapter emulated on a pty (no kernel CAN needed), linked at
+#    the path below. To replay a recording's CAN stream instead, use
+#      can: {backend: mock, replay: recordings/sim-track20-1}
+name: bench-loopback
+
+source:
+  kind: gige
+
+cameras:
+  left:
+    id: 127.0.0.2          # serial, Aravis device id, user name or IP address
+    pixel_format: Mono8
+    rate_hz: 10            # free-running; give `trigger: Line1` instead for a triggered pair
+  right:
+    id: 127.0.0.3
+    pixel_format: Mono8
+    rate_hz: 10
+  transport:
+    loopback: true         # packet socket off, socket buffer auto: nearly every packet is lost otherwise
+    frame_timeout_ms: 1000
+  pairing:
+    clock: device          # fake cameras of one process share a clock
+    tolerance_ms: 2
+
+# The simulated world's camera (640x480, f = 500 px, 0.3 m baseline), as OpenCV's stereo YAML.
+calibration:
+  format: opencv
+  path: bench_calibration.yaml   # relative paths resolve against this file's folder
+
+# The simulated camera: 0.5 m ahead of the vehicle origin, 0.15 m left (half the baseline), 1.5 m up,
+# pitched down 0.1 rad.
+extrinsics:
+  vehicle_from_camera:
+    translation_m: [0.5, 0.15, 1.5]
+    roll_deg: 0
+    pitch_deg: 5.729578     # positive looks down
+    yaw_deg: 0
+
+can:
+  backend: slcan
+  device: /tmp/ravon-bench-slcan
+  bitrate: 500000
+
+wheels:
+  mode: four_wheel
+  wheel_radius_m: 0.32
+  ticks_per_revolution: 2048
+  wheelbase_m: 1.6
+  track_m: 1.2
+
+time:
+  camera_latency_ms: 4.0
+  dsp_latency_ms: 1.5
+  pairing_wait_ms: 50

@@ -1,0 +1,22 @@
+#pragma once
+// The readers of the rig file's sections (one file each); parse_rig calls them in order and then checks
+// what spans sections.
+#include <filesystem>
+
+#include "rig/rig_config.hpp"
+#include "rig/yaml_section.hpp"
+
+namespace ravon::rig::detail {
+
+void read_source(YamlSection section, const std::filesystem::path& base_dir, SourceConfig& source);
+void read_cameras(YamlSection section, aravis::StereoRigConfig& cameras);
+void read_calibration(YamlSection section, const std::filesystem::path& base_dir,
+                      CalibrationFile& calibration);
+void read_can(YamlSection section, const std::filesystem::path& base_dir, CanConfig& can);
+void read_wheels(YamlSection section, drivers::can::WheelGeometry& wheels);
+void read_extrinsics(YamlSection section, hal::RigidTransform& vehicle_from_camera);
+void read_time(YamlSection section, TimeConfig& time);
+void read_vo(YamlSection section, vo::OdometryParams& params);
+void read_filter(YamlSection section, FilterConfig& filter);
+
+}  // namespace ravon::rig::detail
