@@ -4,7 +4,7 @@ add_library(ravon_trajectory_tools STATIC trajectory_metrics.cpp trajectory_io.c
   metrics_report.cpp)
 ravon_target_defaults(ravon_trajectory_tools)
 target_include_directories(ravon_trajectory_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ravon_trajectory_tools PUBLIC ravon::hal Eigen3::Eigen
+target_link_libraries(ravon_trajectory_tools PUBLIC ravon::hal ravon::vo Eigen3::Eigen
   PRIVATE ravon::mocks_dataset opencv_core opencv_imgproc opencv_imgcodecs)
 
 add_executable(ravon-eval main.cpp)

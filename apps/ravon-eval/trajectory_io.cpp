@@ -7,21 +7,9 @@
 #include "mocks/dataset/kitti.hpp"
 #include "mocks/dataset/text.hpp"
 #include "mocks/dataset/trajectory_files.hpp"
+#include "vo/hal_transform.hpp"
 
 namespace ravon::eval {
-namespace {
-
-Eigen::Isometry3d to_eigen(const hal::RigidTransform& t) {
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m(i, j) = t.rotation[static_cast<std::size_t>(3 * i + j)];
-    m(i, 3) = t.translation[static_cast<std::size_t>(i)];
-  }
-  return m;
-}
-
-}  // namespace
-
 hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file) {
   auto text = mocks::dataset::read_text_file(file);
   if (!text) return tl::unexpected(text.error());
@@ -34,7 +22,7 @@ hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file
   if (fields == 12) {
     auto poses = mocks::dataset::parse_kitti_poses(*text, file.string());
     if (!poses) return tl::unexpected(poses.error());
-    for (const auto& p : *poses) out.poses.push_back(to_eigen(p));
+    for (const auto& p : *poses) out.poses.push_back(vo::to_isometry(p));
     return out;
   }
   if (fields == 8) {
@@ -42,7 +30,7 @@ hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file
     if (!poses) return tl::unexpected(poses.error());
     for (const auto& p : *poses) {
       out.t_ns.push_back(p.t_ns);
-      out.poses.push_back(to_eigen(p.pose));
+      out.poses.push_back(vo::to_isometry(p.pose));
     }
     return out;
   }

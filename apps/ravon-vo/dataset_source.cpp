@@ -3,18 +3,10 @@
 #include "frame_source.hpp"
 #include "mocks/dataset/image_files.hpp"
 #include "mocks/dataset/stereo_dataset.hpp"
+#include "vo/hal_transform.hpp"
 
 namespace ravon::apps {
 namespace {
-
-Eigen::Isometry3d to_eigen(const hal::RigidTransform& t) {
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m(i, j) = t.rotation[static_cast<std::size_t>(3 * i + j)];
-    m(i, 3) = t.translation[static_cast<std::size_t>(i)];
-  }
-  return m;
-}
 
 class DatasetSource : public FrameSource {
  public:
@@ -56,7 +48,7 @@ class DatasetSource : public FrameSource {
     }
     if (truth_index_ >= gt.size() || std::llabs(gt[truth_index_].t_ns - t_ns) > 10'000'000)
       return std::nullopt;
-    return to_eigen(gt[truth_index_].pose);
+    return vo::to_isometry(gt[truth_index_].pose);
   }
 
   mocks::dataset::StereoDataset dataset_;

@@ -14,7 +14,8 @@ CellResult run(double coverage) {
                            .seed = 1,
                            .coverage = coverage,
                            .width = 320,
-                           .height = 240};
+                           .height = 240,
+                           .overlay_dir = {}};
   auto cell = ravon::sweep::run_cell(options);
   EXPECT_TRUE(cell) << (cell ? "" : cell.error().message);
   return cell ? *cell : CellResult{};
@@ -52,8 +53,11 @@ TEST_F(SweepRegression, WithDisturbersTheFilterBeatsVisionOnlyAndRejectsMostlyTr
 }
 
 TEST(SlipRegression, SpinningWheelsOnAStuckVehicleAreFlaggedWithoutFalseAlarmsAndTheDriftHolds) {
-  const RunOptions options{
-      .scenario = ravon::mocks::sim::Scenario::kSlip, .seed = 1, .width = 320, .height = 240};
+  const RunOptions options{.scenario = ravon::mocks::sim::Scenario::kSlip,
+                           .seed = 1,
+                           .width = 320,
+                           .height = 240,
+                           .overlay_dir = {}};
   auto cell = ravon::sweep::run_cell(options);
   ASSERT_TRUE(cell) << cell.error().message;
   const auto& on = cell->on;

@@ -8,6 +8,7 @@
 #include "mocks/dataset/image_files.hpp"
 #include "mocks/dataset/stereo_dataset.hpp"
 #include "trajectory_metrics.hpp"
+#include "vo/hal_transform.hpp"
 #include "vo/stereo_odometry.hpp"
 
 namespace ravon::vo {
@@ -17,15 +18,6 @@ std::filesystem::path shared_data() {
   const char* root = std::getenv("RAVON_SHARED_DATA");
   return root != nullptr ? std::filesystem::path(root)
                          : std::filesystem::path(RAVON_SOURCE_DIR "/../shared/data");
-}
-
-Eigen::Isometry3d to_eigen(const hal::RigidTransform& t) {
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m(i, j) = t.rotation[static_cast<std::size_t>(3 * i + j)];
-    m(i, 3) = t.translation[static_cast<std::size_t>(i)];
-  }
-  return m;
 }
 
 struct RunResult {
@@ -66,7 +58,7 @@ TEST(DataRegression, Kitti06ExcerptKeepsItsAccuracy) {
   const RunResult r = run(*dataset);
   ASSERT_EQ(r.camera.size(), dataset->pairs.size());
   eval::Trajectory truth;
-  for (const auto& p : dataset->ground_truth) truth.push_back(to_eigen(p.pose));
+  for (const auto& p : dataset->ground_truth) truth.push_back(to_isometry(p.pose));
   const eval::TrajectoryMetrics m = eval::evaluate(r.camera, truth);
   RecordProperty("end_drift_percent", std::to_string(m.end_drift_percent));
   RecordProperty("ate_rmse_m", std::to_string(m.ate_rmse_m));

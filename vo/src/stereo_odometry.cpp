@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vo/hal_transform.hpp"
+
 namespace ravon::vo {
 namespace {
 
@@ -11,15 +13,6 @@ double ms_since(std::chrono::steady_clock::time_point& mark) {
   const double ms = std::chrono::duration<double, std::milli>(now - mark).count();
   mark = now;
   return ms;
-}
-
-Eigen::Isometry3d to_eigen(const hal::RigidTransform& t) {
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m(i, j) = t.rotation[static_cast<std::size_t>(3 * i + j)];
-    m(i, 3) = t.translation[static_cast<std::size_t>(i)];
-  }
-  return m;
 }
 
 double rotation_deg(const Eigen::Isometry3d& m) {
@@ -45,7 +38,7 @@ StereoOdometry::StereoOdometry(const Rectifier& rectifier, const hal::StereoCali
       ransac_(params.ransac, rectifier.geometry()),
       refiner_(params.refine, rectifier.geometry()),
       offset_(params.refine.offset_window_frames, params.refine.offset_prior_sigma_px) {
-  vehicle_from_camera_ = to_eigen(calibration.body_from_left) * rectifier.left_raw_from_rectified();
+  vehicle_from_camera_ = to_isometry(calibration.body_from_left) * rectifier.left_raw_from_rectified();
   const std::size_t capacity =
       static_cast<std::size_t>(detector_.bucket_count() * params.detector.features_per_bucket) * 2;
   for (auto* v : {&key_points_, &seeds_, &current_points_, &match_points_}) v->reserve(capacity);
