@@ -3,23 +3,10 @@
 #include <cmath>
 
 #include "drivers/can/wheel_odometry.hpp"
+#include "mocks/can/sim_wheel_geometry.hpp"
 
 namespace ravon::sweep {
 namespace {
-
-drivers::can::WheelGeometry geometry_of(const mocks::sim::WheelConfig& wheels) {
-  using drivers::can::SteeringMode;
-  const auto mode = wheels.steering == mocks::sim::SteeringMode::kSkid ? SteeringMode::kSkidSteer
-                    : wheels.steering == mocks::sim::SteeringMode::kAckermannFront
-                        ? SteeringMode::kAckermann
-                        : SteeringMode::kFourWheelSteering;
-  return {.mode = mode,
-          .wheel_radius_m = wheels.wheel_radius_m,
-          .ticks_per_revolution = static_cast<double>(wheels.ticks_per_revolution),
-          .wheelbase_m = wheels.wheelbase_m,
-          .track_m = wheels.track_m,
-          .effective_track_m = wheels.track_m};
-}
 
 hal::SystemTime at(std::int64_t true_ns) {
   return hal::SystemTime{true_ns};
@@ -33,7 +20,7 @@ hal::Result<SimOdometry> SimOdometry::create(const mocks::sim::SimWorld& world) 
   auto history =
       timesync::OdometryHistory::create({.capacity = samples.size() + 1, .max_gap_ns = 100'000'000});
   if (!history) return tl::unexpected(history.error());
-  auto odometry = drivers::can::WheelOdometry::create(geometry_of(world.config().wheels));
+  auto odometry = drivers::can::WheelOdometry::create(mocks::can::wheel_geometry_of(world.config().wheels));
   if (!odometry) return tl::unexpected(odometry.error());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     hal::OdometrySample pose = odometry->update(samples[i]);

@@ -10,6 +10,7 @@
 #include "drivers/can/wheel_odometry.hpp"
 #include "mocks/can/dsp_emitter.hpp"
 #include "mocks/can/scripted_can_bus.hpp"
+#include "mocks/can/sim_wheel_geometry.hpp"
 #include "mocks/sim/terrain.hpp"
 #include "mocks/sim/trajectory.hpp"
 #include "mocks/sim/wheels.hpp"
@@ -24,19 +25,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr std::uint64_t kSeed = 11;
 constexpr std::int64_t kHostEpoch = 1'767'225'600'000'000'000;
-
-WheelGeometry geometry_of(const sim::WheelConfig& wheels) {
-  const auto mode = wheels.steering == sim::SteeringMode::kSkid ? SteeringMode::kSkidSteer
-                    : wheels.steering == sim::SteeringMode::kAckermannFront
-                        ? SteeringMode::kAckermann
-                        : SteeringMode::kFourWheelSteering;
-  return {.mode = mode,
-          .wheel_radius_m = wheels.wheel_radius_m,
-          .ticks_per_revolution = static_cast<double>(wheels.ticks_per_revolution),
-          .wheelbase_m = wheels.wheelbase_m,
-          .track_m = wheels.track_m,
-          .effective_track_m = wheels.track_m};
-}
 
 struct StackRun {
   std::vector<ravon::hal::WheelSample> decoded;
@@ -110,7 +98,7 @@ TEST_P(SimulatedDrive, ProtocolCarriesEverySampleAndTheOdometryFollowsTheTruth) 
   const sim::Terrain terrain(kSeed);
   const sim::Trajectory trajectory(sim::Scenario::kTrack20, config, terrain);
   const sim::WheelSimulator wheels(kSeed, config, trajectory, kHostEpoch);
-  const auto geometry = geometry_of(config);
+  const auto geometry = ravon::mocks::can::wheel_geometry_of(config);
   const StackRun run = drive_through_the_stack(wheels, geometry);
 
   ASSERT_EQ(run.decoded.size(), wheels.samples().size());
@@ -163,7 +151,7 @@ TEST(CanEndToEndSim, OdometryOverrunsByTheConfiguredSlip) {
   const sim::Terrain terrain(kSeed);
   const sim::Trajectory trajectory(sim::Scenario::kSlip, config, terrain);
   const sim::WheelSimulator wheels(kSeed, config, trajectory, kHostEpoch);
-  const auto geometry = geometry_of(config);
+  const auto geometry = ravon::mocks::can::wheel_geometry_of(config);
   const StackRun run = drive_through_the_stack(wheels, geometry);
   ASSERT_EQ(run.poses.size(), wheels.samples().size());
 
