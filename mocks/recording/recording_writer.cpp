@@ -18,7 +18,46 @@ std::span<const std::uint8_t> as_bytes(const std::string& text) {
   return {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()};
 }
 
+hal::Status encode_png(const hal::Image& image, std::string_view stream, std::vector<std::uint8_t>& png) {
+  if (image.empty())
+    return hal::make_error(hal::ErrorCode::kInvalidData, std::string(stream) + ": empty image");
+  int type = CV_8UC1;
+  if (image.format() == hal::PixelFormat::kMono16) {
+    type = CV_16UC1;
+  } else if (image.format() != hal::PixelFormat::kMono8) {
+    return hal::make_error(hal::ErrorCode::kConfig, std::string(stream) +
+                                                        ": recordings store Mono8 or Mono16 images, not " +
+                                                        std::string(hal::to_string(image.format())));
+  }
+  // cv::Mat wants a mutable pointer; imencode only reads it.
+  const cv::Mat view(image.height(), image.width(), type, const_cast<std::uint8_t*>(image.data()),
+                     image.stride());
+  try {
+    if (!cv::imencode(".png", view, png, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+      return hal::make_error(hal::ErrorCode::kInvalidData, std::string(stream) + ": PNG encoding failed");
+    }
+  } catch (const cv::Exception& error) {
+    return hal::make_error(hal::ErrorCode::kInvalidData,
+                           std::string(stream) + ": PNG encoding failed: " + error.err);
+  }
+  return {};
+}
+
 }  // namespace
+
+hal::Status encode_stereo_frame(const hal::StereoFrame& frame, EncodedStereoFrame& out) {
+  const hal::CameraFrame* sides[2] = {&frame.left, &frame.right};
+  EncodedImage* encoded[2] = {&out.left, &out.right};
+  for (int i = 0; i < 2; ++i) {
+    if (auto status = encode_png(sides[i]->image, kCameraNames[i], encoded[i]->png); !status) return status;
+    encoded[i]->width = sides[i]->image.width();
+    encoded[i]->height = sides[i]->image.height();
+    encoded[i]->stamps = sides[i]->stamps;
+    encoded[i]->frame_id = sides[i]->frame_id;
+  }
+  out.sequence = frame.sequence;
+  return {};
+}
 
 RecordingWriter::RecordingWriter(fs::path root) : root_(std::move(root)) {
   for (int i = 0; i < 2; ++i) cameras_[i].folder = root_ / kCameraNames[i];
@@ -80,29 +119,6 @@ hal::Status RecordingWriter::write_calibration(const hal::StereoCalibration& cal
   return {};
 }
 
-hal::Status RecordingWriter::encode_png(const hal::Image& image, const std::string& stream) {
-  if (image.empty()) return hal::make_error(hal::ErrorCode::kInvalidData, stream + ": empty image");
-  int type = CV_8UC1;
-  if (image.format() == hal::PixelFormat::kMono16) {
-    type = CV_16UC1;
-  } else if (image.format() != hal::PixelFormat::kMono8) {
-    return hal::make_error(hal::ErrorCode::kConfig, stream +
-                                                        ": recordings store Mono8 or Mono16 images, not " +
-                                                        std::string(hal::to_string(image.format())));
-  }
-  // cv::Mat wants a mutable pointer; imencode only reads it.
-  const cv::Mat view(image.height(), image.width(), type, const_cast<std::uint8_t*>(image.data()),
-                     image.stride());
-  try {
-    if (!cv::imencode(".png", view, png_, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
-      return hal::make_error(hal::ErrorCode::kInvalidData, stream + ": PNG encoding failed");
-    }
-  } catch (const cv::Exception& error) {
-    return hal::make_error(hal::ErrorCode::kInvalidData, stream + ": PNG encoding failed: " + error.err);
-  }
-  return {};
-}
-
 hal::Status RecordingWriter::check_next_time(const ImageStream& stream, std::int64_t t_ns) const {
   if (t_ns < 0) {
     return hal::make_error(hal::ErrorCode::kInvalidData, stream.folder.string() + ": time stamp " +
@@ -119,21 +135,29 @@ hal::Status RecordingWriter::check_next_time(const ImageStream& stream, std::int
 
 hal::Status RecordingWriter::write_stereo_frame(const hal::StereoFrame& frame) {
   if (auto status = check_usable(); !status) return status;
+  if (auto status = encode_stereo_frame(frame, encoded_); !status) return status;
+  return write_encoded_stereo_frame(encoded_);
+}
+
+hal::Status RecordingWriter::write_encoded_stereo_frame(const EncodedStereoFrame& frame) {
+  if (auto status = check_usable(); !status) return status;
   if (!calibration_) {
     return hal::make_error(hal::ErrorCode::kConfig,
                            root_.string() + ": write_calibration before the first frame");
   }
   const std::int64_t t_ns = recording_time_ns(frame.left.stamps);
   if (auto status = check_next_time(cameras_[0], t_ns); !status) return status;
-  const hal::CameraFrame* sides[2] = {&frame.left, &frame.right};
+  const EncodedImage* sides[2] = {&frame.left, &frame.right};
   const hal::CameraIntrinsics* sizes[2] = {&calibration_->left, &calibration_->right};
   for (int i = 0; i < 2; ++i) {
-    const hal::Image& image = sides[i]->image;
-    if (image.width() != sizes[i]->width || image.height() != sizes[i]->height) {
+    if (sides[i]->width != sizes[i]->width || sides[i]->height != sizes[i]->height) {
       return hal::make_error(hal::ErrorCode::kInvalidData,
-                             std::string(kCameraNames[i]) + ": image is " + std::to_string(image.width()) +
-                                 "x" + std::to_string(image.height()) + ", the calibration says " +
+                             std::string(kCameraNames[i]) + ": image is " + std::to_string(sides[i]->width) +
+                                 "x" + std::to_string(sides[i]->height) + ", the calibration says " +
                                  std::to_string(sizes[i]->width) + "x" + std::to_string(sizes[i]->height));
+    }
+    if (sides[i]->png.empty()) {
+      return hal::make_error(hal::ErrorCode::kInvalidData, std::string(kCameraNames[i]) + ": no PNG data");
     }
   }
   const std::string file_name = std::to_string(t_ns) + ".png";
@@ -146,16 +170,12 @@ hal::Status RecordingWriter::write_stereo_frame(const hal::StereoFrame& frame) {
   };
   for (int i = 0; i < 2; ++i) {
     ImageStream& stream = cameras_[i];
-    if (auto status = encode_png(sides[i]->image, kCameraNames[i]); !status) {
-      remove_written();
-      return status;
-    }
     if (auto status = create_folders(stream.folder / "data"); !status) {
       remove_written();
       return fail(status.error());
     }
     const fs::path image_file = stream.folder / "data" / file_name;
-    if (auto status = write_file_atomically(image_file, png_); !status) {
+    if (auto status = write_file_atomically(image_file, sides[i]->png); !status) {
       remove_written();
       return fail(status.error());
     }
@@ -194,7 +214,7 @@ hal::Status RecordingWriter::write_stereo_frame(const hal::StereoFrame& frame) {
 hal::Status RecordingWriter::write_mask(std::int64_t t_ns, const hal::Image& mask) {
   if (auto status = check_usable(); !status) return status;
   if (auto status = check_next_time(mask_, t_ns); !status) return status;
-  if (auto status = encode_png(mask, "mask0"); !status) return status;
+  if (auto status = encode_png(mask, "mask0", png_); !status) return status;
   if (auto status = create_folders(mask_.folder / "data"); !status) return fail(status.error());
   const std::string file_name = std::to_string(t_ns) + ".png";
   if (auto status = write_file_atomically(mask_.folder / "data" / file_name, png_); !status) {

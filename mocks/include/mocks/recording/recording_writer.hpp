@@ -28,6 +28,25 @@
 
 namespace ravon::mocks::recording {
 
+// One camera image already encoded as PNG, with the size and stamps its rows need.
+struct EncodedImage {
+  std::vector<std::uint8_t> png;
+  int width = 0;
+  int height = 0;
+  hal::Stamps stamps;
+  std::uint64_t frame_id = 0;
+};
+
+struct EncodedStereoFrame {
+  EncodedImage left;
+  EncodedImage right;
+  std::uint64_t sequence = 0;
+};
+
+// The PNG encoding of write_stereo_frame, on its own so that a recorder can encode pairs on several
+// threads at once and write them in order on one. `out` keeps its buffers' capacity between calls.
+hal::Status encode_stereo_frame(const hal::StereoFrame& frame, EncodedStereoFrame& out);
+
 class RecordingWriter {
  public:
   // `root` must be absent or empty (kConfig otherwise: recordings are never mixed).
@@ -38,6 +57,8 @@ class RecordingWriter {
   // Both images are named by recording_time_ns(left stamps), which must increase from pair to pair;
   // the images must be Mono8 or Mono16 with the calibration's size.
   hal::Status write_stereo_frame(const hal::StereoFrame& frame);
+  // The same for a pair encode_stereo_frame has encoded.
+  hal::Status write_encoded_stereo_frame(const EncodedStereoFrame& frame);
   hal::Status write_mask(std::int64_t t_ns, const hal::Image& mask);
   hal::Status write_wheel_sample(const hal::WheelSample& sample);
   hal::Status write_can_frame(const hal::CanFrame& frame);
@@ -62,7 +83,6 @@ class RecordingWriter {
   hal::Status fail(hal::Error error);
   hal::Status open_csv(std::optional<AppendFile>& file, const std::filesystem::path& path,
                        std::string_view header);
-  hal::Status encode_png(const hal::Image& image, const std::string& stream);
   hal::Status check_next_time(const ImageStream& stream, std::int64_t t_ns) const;
 
   std::filesystem::path root_;
@@ -76,6 +96,7 @@ class RecordingWriter {
   std::optional<hal::Error> failure_;
   std::string row_;
   std::vector<std::uint8_t> png_;
+  EncodedStereoFrame encoded_;
 };
 
 }  // namespace ravon::mocks::recording
