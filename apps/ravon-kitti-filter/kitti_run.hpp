@@ -1,0 +1,83 @@
+#pragma once
+// The KITTI filter sweep: the real stereo frames of a KITTI sequence with pasted moving disturbers at a
+// chosen coverage, the VO run twice on the same frames: vision only (filter off) and with the derived wheel
+// odometry's prediction and gate (filter on, the vo library's default gate). The frames and the derived
+// odometry are loaded once and shared by every coverage.
+#include <cstdint>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "derived_odometry.hpp"
+#include "hal/calibration.hpp"
+#include "hal/geometry.hpp"
+#include "hal/result.hpp"
+#include "pasted_disturbers.hpp"
+#include "vo/odometry_delta.hpp"
+
+namespace ravon::kitti_filter {
+
+struct RunOptions {
+  std::filesystem::path sequence;  // <root>/sequences/NN with poses in <root>/poses/NN.txt
+  std::size_t frames = 0;          // the first N frames; 0: all
+  DerivedOdometryOptions odometry;
+  PasteOptions paste;       // its coverage is set per cell
+  std::string overlay_dir;  // when set, the filter-on flow overlay of every frame is saved there as PNG
+};
+
+struct ModeResult {
+  int frames = 0;
+  double path_length_m = 0;
+  double end_drift_percent = 0;
+  double ate_m = 0;
+  double rpe1_percent = 0;
+  int failures = 0;           // failed VO steps (filter on: the odometry bridged them)
+  int distrusted_frames = 0;  // filter on: frames where the gate judged the odometry wrong
+  // Wrong-flow classification against the paste mask (filter on: the gate; filter off: RANSAC's outliers).
+  // Truly wrong: a track that starts on a patch whose own motion differs from the ego-motion flow at the
+  // patch's depth by more than 2 px. A rejection is right when the track lies on a patch at the keyframe or
+  // now; rejections of real-image tracks count against precision.
+  long scored_tracks = 0, truly_wrong = 0, wrong_rejected = 0, rejected = 0, rejected_on_paste = 0;
+  long inliers_on_paste = 0;  // pasted tracks that the pose estimate used: what leaked through
+  double recall() const {
+    return truly_wrong > 0 ? static_cast<double>(wrong_rejected) / static_cast<double>(truly_wrong) : 1.0;
+  }
+  double precision() const {
+    return rejected > 0 ? static_cast<double>(rejected_on_paste) / static_cast<double>(rejected) : 1.0;
+  }
+};
+
+struct CellResult {
+  double coverage_target = 0;
+  double coverage_measured = 0;  // mean pasted share of the left image
+  ModeResult off, on;
+};
+
+class KittiFilterRun {
+ public:
+  static hal::Result<KittiFilterRun> create(const RunOptions& options);
+
+  hal::Result<CellResult> run_cell(double coverage) const;
+
+  std::size_t frames() const { return left_.size(); }
+  const std::vector<std::int64_t>& stamps_ns() const { return stamps_ns_; }
+  // deltas()[i] is the derived odometry from frame i to frame i + 1.
+  const std::vector<vo::OdometryDelta>& deltas() const { return deltas_; }
+  const DerivedOdometry& odometry() const { return odometry_; }
+  const RunOptions& options() const { return options_; }
+
+ private:
+  KittiFilterRun(const RunOptions& options, DerivedOdometry odometry)
+      : options_(options), odometry_(std::move(odometry)) {}
+
+  RunOptions options_;
+  DerivedOdometry odometry_;
+  hal::StereoCalibration calibration_;
+  std::vector<cv::Mat> left_, right_;
+  std::vector<std::int64_t> stamps_ns_;
+  std::vector<hal::StampedPose> truth_;
+  std::vector<vo::OdometryDelta> deltas_;
+};
+
+}  // namespace ravon::kitti_filter
