@@ -146,14 +146,23 @@ double DerivedOdometry::distance_at(std::int64_t stamp_ns) const {
   return distance_m_[k] + f * (distance_m_[k + 1] - distance_m_[k]);
 }
 
+std::pair<std::size_t, std::size_t> DerivedOdometry::rate_window(std::int64_t stamp_ns) const {
+  // 50 ms up to the stamp, so one sample's noise does not pose as a change of speed.
+  const auto span = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(0.05 * options_.rate_hz)));
+  const std::size_t end = std::min(std::max(locate(stamp_ns).first + 1, span), poses_.size() - 1);
+  return {end >= span ? end - span : 0, end};
+}
+
 double DerivedOdometry::speed_at(std::int64_t stamp_ns) const {
-  const std::size_t k = locate(stamp_ns).first;
-  return (distance_m_[k + 1] - distance_m_[k]) / (static_cast<double>(dt_ns_) * 1e-9);
+  const auto [start, end] = rate_window(stamp_ns);
+  return (distance_m_[end] - distance_m_[start]) /
+         (static_cast<double>(end - start) * static_cast<double>(dt_ns_) * 1e-9);
 }
 
 double DerivedOdometry::yaw_rate_at(std::int64_t stamp_ns) const {
-  const std::size_t k = locate(stamp_ns).first;
-  return (poses_[k + 1].yaw - poses_[k].yaw) / (static_cast<double>(dt_ns_) * 1e-9);
+  const auto [start, end] = rate_window(stamp_ns);
+  return (poses_[end].yaw - poses_[start].yaw) /
+         (static_cast<double>(end - start) * static_cast<double>(dt_ns_) * 1e-9);
 }
 
 hal::Result<vo::OdometryDelta> DerivedOdometry::delta(std::int64_t from_ns, std::int64_t to_ns) const {

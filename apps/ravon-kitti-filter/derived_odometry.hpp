@@ -62,6 +62,8 @@ class DerivedOdometry {
   // Index and fraction of a stamp between samples, clamped to the samples.
   std::pair<std::size_t, double> locate(std::int64_t stamp_ns) const;
   double distance_at(std::int64_t stamp_ns) const;
+  // The samples that span the rate estimate at a stamp.
+  std::pair<std::size_t, std::size_t> rate_window(std::int64_t stamp_ns) const;
   double speed_at(std::int64_t stamp_ns) const;
   double yaw_rate_at(std::int64_t stamp_ns) const;
 

@@ -1,0 +1,53 @@
+// Issue 9's bar on real images, on the KITTI 06 excerpt in ../shared/data (skipped when it is absent):
+// with wheel odometry derived from the ground truth and 25 % of the image pasted with moving disturbers,
+// the filter-on run stays within 1.5 x the end-point drift of its own run on the clean images.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "kitti_output.hpp"
+#include "kitti_run.hpp"
+
+namespace ravon::kitti_filter {
+namespace {
+
+std::filesystem::path shared_data() {
+  const char* root = std::getenv("RAVON_SHARED_DATA");
+  return root != nullptr ? std::filesystem::path(root)
+                         : std::filesystem::path(RAVON_SOURCE_DIR "/../shared/data");
+}
+
+TEST(KittiFilterRegression, FilterOnAt25PercentPastedStaysWithinOneAndAHalfTimesCleanDrift) {
+  const auto folder = shared_data() / "kitti/sequences/06";
+  if (!std::filesystem::exists(folder))
+    GTEST_SKIP() << "no KITTI excerpt at " << folder << " (set RAVON_SHARED_DATA)";
+  RunOptions options;  // every default: derived-odometry errors, paste, and the vo library's gate
+  options.sequence = folder;
+  auto run = KittiFilterRun::create(options);
+  ASSERT_TRUE(run) << run.error().message;
+  ASSERT_EQ(run->frames(), 51u);
+  std::vector<CellResult> cells;
+  for (const double coverage : {0.0, 0.25}) {
+    auto cell = run->run_cell(coverage);
+    ASSERT_TRUE(cell) << cell.error().message;
+    cells.push_back(*cell);
+  }
+  print_table(std::cout, *run, cells);
+  const CellResult& pasted = cells[1];
+  EXPECT_NEAR(pasted.coverage_measured, 0.25, 0.02);
+  const auto b = bar(cells);
+  ASSERT_TRUE(b);
+  RecordProperty("clean_drift_percent", std::to_string(b->clean_drift_percent));
+  RecordProperty("pasted_drift_percent", std::to_string(b->drift_percent));
+  EXPECT_TRUE(b->met()) << b->drift_percent << " % against " << b->clean_drift_percent << " % clean";
+  EXPECT_EQ(pasted.on.failures, 0);
+  // The pasted disturbers must be a real test: most of their tracks are truly wrong flow, and the gate
+  // rejects them.
+  EXPECT_GT(pasted.on.truly_wrong, 1000);
+  EXPECT_GT(pasted.on.recall(), 0.9);
+}
+
+}  // namespace
+}  // namespace ravon::kitti_filter
