@@ -6,6 +6,6 @@ ravon_add_test(fake_stereo_library_tests SOURCES frame_library_test.cpp LINKS ra
 # Each test case uses addresses of its own (127.0.x.1 and 127.0.x.2, added to lo when run as root) so
 # that ctest may run them in parallel; without root and without those addresses they skip.
 ravon_add_test(aravis_loopback_tests SOURCES loopback_test.cpp child_process.cpp tsan_options.cpp
-  LINKS ravon::aravis ravon_fake_stereo_core LABELS threaded)
+  LINKS ravon::aravis ravon_fake_stereo_core ravon::test_support LABELS threaded)
 target_compile_definitions(aravis_loopback_tests PRIVATE RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
 add_dependencies(aravis_loopback_tests ravon-fake-stereo)

@@ -1,7 +1,6 @@
 #pragma once
 // A fake camera pair for a test: ravon-fake-stereo started as child processes on addresses of the test's
 // own (so tests may run in parallel), and the matching driver configuration for loopback.
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -12,6 +11,7 @@
 #include "fake_stereo/frame_library.hpp"
 #include "fake_stereo/loopback_address.hpp"
 #include "fake_stereo/source.hpp"
+#include "test_support/shared_data.hpp"
 
 namespace ravon::aravis::testing {
 
@@ -26,13 +26,11 @@ struct FakeRigAddresses {
 inline fake_stereo::SourceOptions test_source() {
   fake_stereo::SourceOptions source;
   source.max_frames = 20;
-  if (const char* data = std::getenv("RAVON_SHARED_DATA")) {
-    const std::filesystem::path kitti = std::filesystem::path(data) / "kitti" / "sequences" / "06";
-    if (std::filesystem::is_directory(kitti)) {
-      source.kind = "dataset";
-      source.path = kitti.string();
-      return source;
-    }
+  const std::filesystem::path kitti = test_support::shared_data() / "kitti" / "sequences" / "06";
+  if (std::filesystem::is_directory(kitti)) {
+    source.kind = "dataset";
+    source.path = kitti.string();
+    return source;
   }
   source.synthetic.width = 640;
   source.synthetic.height = 360;

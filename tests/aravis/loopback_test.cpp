@@ -136,13 +136,17 @@ TEST_P(PacketLoss, NeverDeliversACorruptedImageAndCountsTheLosses) {
   ChildProcess server = serve(addresses(), source_, "both", {"--loss", std::to_string(GetParam())});
   ASSERT_TRUE(server.running()) << server.output();
   StereoRigConfig config = loopback_config(addresses());
-  // A small region, so that whole pairs still get through at 5 % packet loss: in 6 large packets at 5 %,
-  // in 24 small ones at 1 % (so that some 700 packets sent make a loss all but certain).
-  const Roi roi{64, 32, 256, 128};
+  // A small region, so that whole pairs still get through: in 24 small packets at 1 % (so that some 700
+  // packets sent make a loss all but certain), in 6 large ones at 5 %, and at 20 % in a quarter of that
+  // region, one large packet between leader and trailer (a pair then gets through about one time in four).
+  const Roi roi = GetParam() >= 200 ? Roi{64, 32, 128, 64} : Roi{64, 32, 256, 128};
   for (CameraConfig* camera : {&config.left, &config.right}) {
     camera->roi = roi;
     camera->packet_size = GetParam() >= 50 ? 9000 : 1500;
   }
+  // The automatic socket buffer is sized to the payload: for 8 KiB it holds about one jumbo packet, and the
+  // receiver would drop packets of its own on a loaded machine. The system's default buffer holds frames.
+  config.transport.socket_buffer_auto = GetParam() < 200;
   config.transport.frame_timeout = 3s;
   auto camera = AravisStereoCamera::open(config);
   ASSERT_TRUE(camera) << camera.error().message;
@@ -165,7 +169,7 @@ TEST_P(PacketLoss, NeverDeliversACorruptedImageAndCountsTheLosses) {
   EXPECT_GT(dropped, 0u) << "frames with lost packets must be counted as dropped";
 }
 
-INSTANTIATE_TEST_SUITE_P(PerThousand, PacketLoss, ::testing::Values(10, 50));
+INSTANTIATE_TEST_SUITE_P(PerThousand, PacketLoss, ::testing::Values(10, 50, 200));
 
 class Restart : public Loopback {
  protected:

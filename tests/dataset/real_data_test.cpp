@@ -2,27 +2,22 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 
 #include "mocks/dataset/euroc.hpp"
 #include "mocks/dataset/kitti.hpp"
 #include "mocks/dataset/playback_stereo_camera.hpp"
+#include "test_support/shared_data.hpp"
 
 namespace ravon::mocks::dataset {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The shared data folder, or empty when RAVON_SHARED_DATA is unset or does not exist.
-fs::path shared_data() {
-  const char* folder = std::getenv("RAVON_SHARED_DATA");
-  if (folder == nullptr || !fs::is_directory(folder)) return {};
-  return folder;
-}
+using test_support::shared_data;
 
 #define REQUIRE_SHARED(path)                                                                                \
-  if (shared_data().empty() || !fs::exists(path))                                                           \
+  if (!fs::exists(path))                                                                                    \
   GTEST_SKIP() << "shared data not found (set RAVON_SHARED_DATA to the folder holding kitti/ and euroc/); " \
                   "missing: "                                                                               \
                << (path)
