@@ -1,7 +1,15 @@
-# ravon-vo: the stereo visual odometry on the simulated world, a KITTI sequence or an ASL recording.
-add_executable(ravon-vo main.cpp dataset_source.cpp sim_source.cpp frame_log.cpp)
+# ravon-vo: the stereo visual odometry on any source (a rig file, the simulated world, KITTI, ASL), with the
+# rig's wheel odometry, as a threaded pipeline. The library is what the tests drive in process.
+add_library(ravon_vo_app STATIC pipeline_run.cpp rig_setup.cpp outputs.cpp camera_source.cpp dataset_source.cpp
+  sim_source.cpp frame_log.cpp)
+ravon_target_defaults(ravon_vo_app)
+target_include_directories(ravon_vo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ravon_vo_app PUBLIC ravon::vo ravon::pipeline ravon::odometry_input ravon::rig ravon::aravis
+  ravon::timesync ravon::mocks_dataset ravon::mocks_sim ravon::mocks_can ravon_trajectory_tools spdlog::spdlog
+  opencv_highgui opencv_imgcodecs)
+
+add_executable(ravon-vo main.cpp)
 ravon_target_defaults(ravon-vo)
 # GCC 12 sees a null dereference in CLI11's inlined string splitting (a false positive in the header).
 set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
-target_link_libraries(ravon-vo PRIVATE ravon::vo ravon::mocks_dataset ravon::mocks_sim ravon_trajectory_tools
-  CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(ravon-vo PRIVATE ravon_vo_app CLI11::CLI11)

@@ -1,17 +1,20 @@
 #pragma once
-// The per-frame CSV that ravon-vo writes: one line per step with the report's counts and stage times.
+// The per-frame CSV that ravon-vo writes: one line per pose with the report's counts and stage times, and
+// what the odometry and the filter did (camera lost, odometry state, distrusted prior, wrong-flow tracks).
 #include <filesystem>
 #include <fstream>
 
 #include "hal/result.hpp"
-#include "vo/frame_report.hpp"
+#include "pipeline_run.hpp"
 
 namespace ravon::apps {
 
 class FrameLog {
  public:
   static hal::Result<FrameLog> open(const std::filesystem::path& file);
-  void write(std::int64_t t_ns, const vo::FrameReport& report);
+  void write(const PoseRecord& record);
+  // Flushes and closes; false when anything failed to be written.
+  bool close();
   bool good() const { return static_cast<bool>(out_); }
 
  private:

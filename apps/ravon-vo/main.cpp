@@ -1,59 +1,32 @@
-// ravon-vo: runs the stereo visual odometry on the simulated world, a KITTI sequence or an ASL/EuRoC
-// recording; writes the trajectory (TUM and KITTI), a per-frame CSV, and prints a summary with metrics
-// when ground truth exists.
+// ravon-vo: the stereo visual odometry on any source: a rig file (--config: the simulated world, GigE Vision
+// cameras, a dataset or a recording, with the rig's wheel odometry), or plainly --sim, --kitti DIR, --asl
+// DIR. Without arguments it runs the built-in simulated world (track20) with its simulated DSP. The stages
+// run on their own threads (pipeline_run.hpp); Ctrl-C and SIGTERM stop cleanly with every file complete.
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cstdio>
-#include <filesystem>
+#include <cstdlib>
 #include <opencv2/core/utility.hpp>
 #include <string>
-#include <vector>
 
-#include "frame_log.hpp"
-#include "frame_source.hpp"
-#include "metrics_report.hpp"
-#include "top_view_plot.hpp"
-#include "trajectory_io.hpp"
-#include "vo/stereo_odometry.hpp"
-
-namespace {
-
-using namespace ravon;
-
-// A progress bar on a terminal; in a log, a line every tenth of the run.
-void progress(std::size_t done, std::size_t total, double last_ms) {
-  static const bool terminal = isatty(STDERR_FILENO) != 0;
-  if (!terminal) {
-    if (total >= 10 && done % (total / 10) != 0 && done != total) return;
-    std::fprintf(stderr, "%zu/%zu frames, last %.2f ms\n", done, total, last_ms);
-    return;
-  }
-  const int width = 40;
-  const int filled = total > 0 ? static_cast<int>(width * done / total) : 0;
-  std::fprintf(stderr, "\r[%s%s] %zu/%zu  %6.2f ms",
-               std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total, last_ms);
-  std::fflush(stderr);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
+#include "outputs.hpp"
+#include "pipeline/stop_signal.hpp"
+#include "rig_setup.hpp"
 
 int main(int argc, char** argv) {
+  using namespace ravon;
   CLI::App app{
-      "Stereo visual odometry on the simulated world (the default), a KITTI sequence or an ASL recording."};
-  std::string kitti_dir, asl_dir, sim_scenario, output_dir = "ravon-vo-out";
+      "Stereo visual odometry with wheel-odometry filtering: a rig file, the simulated world (the default), "
+      "a "
+      "KITTI sequence or an ASL recording."};
+  std::string config_file, kitti_dir, asl_dir, sim_scenario, output_dir = "ravon-vo-out", overlay_dir;
   double disturbers = 0;
   int threads = 1;
-  std::size_t max_frames = 0;
+  std::size_t max_frames = 0, queue_capacity = 4;
+  bool no_window = false;
+  auto* config =
+      app.add_option("--config", config_file, "rig file (apps/rig/examples/{sim,bench,vehicle}.yaml)")
+          ->check(CLI::ExistingFile);
   auto* kitti =
       app.add_option("--kitti", kitti_dir,
                      "KITTI sequence folder (image_0, image_1, calib.txt, times.txt; ground truth from "
@@ -64,103 +37,95 @@ int main(int argc, char** argv) {
   auto* sim = app.add_option("--sim", sim_scenario, "simulated scenario: track20, loop, stop, slip")
                   ->expected(0, 1)
                   ->default_str("track20");
+  config->excludes(kitti)->excludes(asl)->excludes(sim);
   kitti->excludes(asl)->excludes(sim);
   asl->excludes(sim);
   app.add_option("--disturbers", disturbers, "simulator: share of the image covered by disturbers (0..1)")
       ->capture_default_str();
-  app.add_option("--output", output_dir, "folder for trajectory.tum, trajectory.kitti, frames.csv")
+  app.add_option("--output", output_dir,
+                 "folder for trajectory.tum, trajectory.kitti, wheels.tum, frames.csv, top_view.png")
       ->capture_default_str();
+  app.add_option("--overlay", overlay_dir,
+                 "write each frame's flow overlay (kept blue, rejected yellow) here");
+  app.add_flag("--no-window", no_window, "no live window even when $DISPLAY is set");
   app.add_option("--threads", threads, "OpenCV threads: 1 or 2")
       ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  app.add_option("--queue", queue_capacity, "frames each pipeline queue holds")
+      ->check(CLI::Range(1, 64))
       ->capture_default_str();
   app.add_option("--max-frames", max_frames, "stop after this many frames (0: all)");
   CLI11_PARSE(app, argc, argv);
   cv::setNumThreads(threads);
+  pipeline::install_stop_handlers();
 
-  hal::Result<std::unique_ptr<apps::FrameSource>> source =
-      !kitti_dir.empty() ? apps::open_dataset(kitti_dir)
-      : !asl_dir.empty() ? apps::open_dataset(asl_dir)
-                         : apps::open_simulation(sim_scenario.empty() ? "track20" : sim_scenario, disturbers);
-  if (!source) {
-    spdlog::error("{}", source.error().message);
-    return 1;
-  }
-  apps::FrameSource& frames = **source;
-  spdlog::info("{}: {} frames", frames.description(), frames.frame_count());
-
-  auto odometry = vo::StereoOdometry::create(frames.calibration());
-  if (!odometry) {
-    spdlog::error("{}", odometry.error().message);
-    return 1;
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(output_dir, ec);
-  if (ec) {
-    spdlog::error("{}: cannot create the folder: {}", output_dir, ec.message());
-    return 1;
-  }
-  const std::filesystem::path out(output_dir);
-  auto log = apps::FrameLog::open(out / "frames.csv");
-  if (!log) {
-    spdlog::error("{}", log.error().message);
-    return 1;
-  }
-
-  const bool camera_truth = frames.truth_frame() == apps::TruthFrame::kLeftCamera;
-  std::vector<std::int64_t> stamps;
-  eval::Trajectory estimate, truth, estimate_with_truth;
-  std::vector<double> step_ms;
-  int failures = 0;
-  const std::size_t total =
-      max_frames > 0 ? std::min(max_frames, frames.frame_count()) : frames.frame_count();
-  for (std::size_t n = 0; n < total; ++n) {
-    auto frame = frames.next();
-    if (!frame) {
-      if (frame.error().code == hal::ErrorCode::kEndOfStream) break;
-      std::fprintf(stderr, "\n");
-      spdlog::error("frame {}: {}", n, frame.error().message);
+  rig::RigConfig rig;
+  if (!config_file.empty()) {
+    auto loaded = rig::load_rig(config_file);
+    if (!loaded) {
+      spdlog::error("{}", loaded.error().message);
       return 1;
     }
-    const vo::StepResult result = odometry->step(frame->stereo);
-    const vo::FrameReport& report = odometry->report();
-    if (!result.ok) {
-      ++failures;
-      if (n > 0) spdlog::debug("frame {}: {}", n, vo::to_string(result.failure));
-    }
-    step_ms.push_back(report.times.total_ms);
-    log->write(frame->t_ns, report);
-    stamps.push_back(frame->t_ns);
-    const Eigen::Isometry3d pose = camera_truth ? result.camera_pose : result.vehicle_pose;
-    estimate.push_back(pose);
-    if (frame->truth) {
-      truth.push_back(*frame->truth);
-      estimate_with_truth.push_back(pose);
-    }
-    progress(n + 1, total, report.times.total_ms);
-  }
-  if (isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\n");
-
-  for (const auto& status : {eval::write_tum(out / "trajectory.tum", stamps, estimate),
-                             eval::write_kitti(out / "trajectory.kitti", estimate)}) {
-    if (!status) {
-      spdlog::error("{}", status.error().message);
-      return 1;
-    }
-  }
-  std::printf("frames %zu, failures %d, median %.2f ms per frame on %d thread%s\n", estimate.size(), failures,
-              median(step_ms), threads, threads == 1 ? "" : "s");
-  std::printf("trajectory: %s (%s frame)\n", (out / "trajectory.tum").c_str(),
-              camera_truth ? "left camera" : "vehicle");
-  if (truth.size() >= 2) {
-    std::printf("%s", eval::format_metrics(eval::evaluate(estimate_with_truth, truth)).c_str());
-    if (auto ok =
-            eval::write_top_view(out / "top_view.png", estimate_with_truth, truth, frames.description());
-        !ok) {
-      spdlog::warn("{}", ok.error().message);
-    }
-    (void)eval::write_kitti(out / "groundtruth.kitti", truth);
+    rig = std::move(*loaded);
+  } else if (!kitti_dir.empty()) {
+    rig = apps::dataset_rig(rig::SourceKind::kKitti, kitti_dir);
+  } else if (!asl_dir.empty()) {
+    rig = apps::dataset_rig(rig::SourceKind::kAsl, asl_dir);
   } else {
-    std::printf("no ground truth: no metrics\n");
+    mocks::sim::SimConfig world;
+    auto scenario = mocks::sim::scenario_from_name(sim_scenario.empty() ? "track20" : sim_scenario);
+    if (!scenario) {
+      spdlog::error("{}", scenario.error().message);
+      return 1;
+    }
+    world.scenario = *scenario;
+    world.disturbers.coverage = disturbers;
+    rig = apps::simulated_rig(world);
   }
-  return log->good() ? 0 : 1;
+
+  auto setup = apps::open_rig(rig);
+  if (!setup) {
+    spdlog::error("{}", setup.error().message);
+    return 1;
+  }
+  apps::FrameSource& frames = *setup->frames;
+  spdlog::info("{}: {}, odometry {}", frames.description(),
+               frames.live() ? std::string("live") : std::to_string(frames.frame_count()) + " frames",
+               setup->feed ? rig::to_string(rig.can.backend) : "none");
+
+  const bool display = std::getenv("DISPLAY") != nullptr && !no_window;
+  apps::OutputOptions output;
+  output.folder = output_dir;
+  if (!overlay_dir.empty()) output.overlay_folder = overlay_dir;
+  output.window = display;
+  output.expected_frames = max_frames > 0 && frames.frame_count() > 0
+                               ? std::min(max_frames, frames.frame_count())
+                               : frames.frame_count();
+  output.truth_frame = frames.truth_frame();
+  output.description = frames.description();
+  output.ntp = rig.time.ntp;
+  output.odometry = setup->feed != nullptr;
+  auto outputs = apps::Outputs::open(output, setup->vehicle_from_camera);
+  if (!outputs) {
+    spdlog::error("{}", outputs.error().message);
+    return 1;
+  }
+
+  apps::RunOptions& options = setup->options;
+  options.queue_capacity = queue_capacity;
+  options.max_frames = max_frames;
+  options.overlay = !overlay_dir.empty() || display;
+  auto summary = apps::run_pipeline(frames, setup->priors ? &*setup->priors : nullptr, setup->feed.get(),
+                                    options, **outputs);
+  if (setup->feed) setup->feed->stop();
+  if (!summary) {
+    spdlog::error("{}", summary.error().message);
+    return 1;
+  }
+  const bool written = (*outputs)->finish(*summary);
+  if (summary->error) {
+    spdlog::error("{}", summary->error->message);
+    return 1;
+  }
+  return written ? 0 : 1;
 }

@@ -9,6 +9,8 @@ class SimSource : public FrameSource {
   explicit SimSource(std::unique_ptr<mocks::sim::SimWorld> world) : world_(std::move(world)) {}
   const hal::StereoCalibration& calibration() const override { return world_->calibration(); }
   TruthFrame truth_frame() const override { return TruthFrame::kVehicle; }
+  SourceClock clock() const override { return SourceClock::kSimulated; }
+  const mocks::sim::WheelSimulator* simulated_wheels() const override { return &world_->wheels(); }
   std::size_t frame_count() const override { return world_->frame_count(); }
   std::string description() const override {
     return std::string("simulated world, scenario ") + mocks::sim::to_string(world_->config().scenario);
@@ -36,6 +38,10 @@ hal::Result<std::unique_ptr<FrameSource>> open_simulation(const std::string& sce
   if (!parsed) return tl::unexpected(parsed.error());
   config.scenario = *parsed;
   config.disturbers.coverage = disturber_share;
+  return open_simulation(config);
+}
+
+hal::Result<std::unique_ptr<FrameSource>> open_simulation(const mocks::sim::SimConfig& config) {
   auto world = mocks::sim::SimWorld::create(config);
   if (!world) return tl::unexpected(world.error());
   return std::make_unique<SimSource>(std::move(*world));

@@ -1,0 +1,222 @@
+#include "outputs.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <opencv2/highgui.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "metrics_report.hpp"
+#include "top_view_plot.hpp"
+#include "trajectory_io.hpp"
+
+namespace ravon::apps {
+namespace {
+
+bool terminal() {
+  static const bool is_terminal = isatty(STDERR_FILENO) != 0;
+  return is_terminal;
+}
+
+// A progress bar on a terminal; in a log, a line every tenth of the run.
+void progress(std::size_t done, std::size_t total, double last_ms) {
+  if (!terminal()) {
+    if (total >= 10 && done % (total / 10) != 0 && done != total) return;
+    std::fprintf(stderr, "%zu/%zu frames, last %.2f ms\n", done, total, last_ms);
+    return;
+  }
+  const int width = 40;
+  const int filled = total > 0 ? static_cast<int>(width * std::min(done, total) / total) : 0;
+  std::fprintf(stderr, "\r[%s%s] %zu/%zu  %6.2f ms",
+               std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total, last_ms);
+  std::fflush(stderr);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+constexpr const char* kWindow = "ravon-vo";
+
+}  // namespace
+
+hal::Result<std::unique_ptr<Outputs>> Outputs::open(const OutputOptions& options,
+                                                    const Eigen::Isometry3d& vehicle_from_camera) {
+  std::error_code ec;
+  std::filesystem::create_directories(options.folder, ec);
+  if (ec)
+    return hal::make_error(hal::ErrorCode::kIo, options.folder.string() + ": cannot create: " + ec.message());
+  if (options.overlay_folder) {
+    std::filesystem::create_directories(*options.overlay_folder, ec);
+    if (ec) {
+      return hal::make_error(hal::ErrorCode::kIo,
+                             options.overlay_folder->string() + ": cannot create: " + ec.message());
+    }
+  }
+  auto log = FrameLog::open(options.folder / "frames.csv");
+  if (!log) return tl::unexpected(log.error());
+  return std::unique_ptr<Outputs>(new Outputs(options, std::move(*log), vehicle_from_camera));
+}
+
+Outputs::Outputs(const OutputOptions& options, FrameLog log, const Eigen::Isometry3d& vehicle_from_camera)
+    : options_(options),
+      log_(std::move(log)),
+      wheels_(options.truth_frame == TruthFrame::kLeftCamera ? odometry_input::TrajectoryFrame::kLeftCamera
+                                                             : odometry_input::TrajectoryFrame::kVehicle,
+              vehicle_from_camera) {
+  if (options_.ntp) {
+    ntp_thread_ = std::jthread([this, config = *options_.ntp](const std::stop_token& stop) {
+      const timesync::ChronyMonitor monitor(config);
+      while (!stop.stop_requested()) {
+        const timesync::SyncHealth health = monitor.check();
+        {
+          std::lock_guard lock(ntp_mutex_);
+          ntp_ = timesync::to_string(health.state);
+        }
+        for (int i = 0; i < 50 && !stop.stop_requested(); ++i) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+      }
+    });
+  }
+}
+
+Outputs::~Outputs() {
+  if (window_open_) cv::destroyWindow(kWindow);
+}
+
+std::string Outputs::ntp_state() const {
+  std::lock_guard lock(ntp_mutex_);
+  return ntp_.empty() ? "checking" : ntp_;
+}
+
+void Outputs::on_pose(const PoseRecord& record) {
+  log_.write(record);
+  const bool camera_truth = options_.truth_frame == TruthFrame::kLeftCamera;
+  const Eigen::Isometry3d& pose = camera_truth ? record.camera_pose : record.vehicle_pose;
+  stamps_.push_back(record.t_ns);
+  estimate_.push_back(pose);
+  if (record.truth) {
+    truth_.push_back(*record.truth);
+    estimate_with_truth_.push_back(pose);
+  }
+  if (options_.odometry) wheels_.add(record.t_ns, record.odometry);
+  step_ms_.push_back(record.report.times.total_ms);
+  if (!record.overlay.empty()) {
+    if (options_.overlay_folder) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(record.index));
+      if (!cv::imwrite((*options_.overlay_folder / name).string(), record.overlay) && !write_failed_) {
+        spdlog::error("{}: cannot write", (*options_.overlay_folder / name).string());
+        write_failed_ = true;
+      }
+    }
+    if (options_.window) {
+      cv::imshow(kWindow, record.overlay);
+      window_open_ = true;
+      cv::waitKey(1);
+    }
+  }
+  console(record);
+}
+
+void Outputs::console(const PoseRecord& record) {
+  if (options_.expected_frames > 0) {
+    progress(stamps_.size(), options_.expected_frames, record.report.times.total_ms);
+    return;
+  }
+  const std::int64_t now = steady_ns();
+  if (status_since_ns_ == 0) status_since_ns_ = now;
+  ++status_poses_;
+  status_inliers_ += record.report.inliers;
+  status_wrong_ += record.wrong_flow;
+  status_matched_ += record.report.stereo_matched;
+  if (now - status_since_ns_ < 1'000'000'000) return;
+  const double seconds = static_cast<double>(now - status_since_ns_) * 1e-9;
+  const double wrong_percent =
+      status_matched_ > 0 ? 100.0 * static_cast<double>(status_wrong_) / static_cast<double>(status_matched_)
+                          : 0;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%5.1f fps  inliers %4ld  wrong flow %4.1f%%  odometry %-8s%s%s  drops %llu%s",
+                status_poses_ / seconds, status_inliers_ / std::max(status_poses_, 1), wrong_percent,
+                record.odometry.vision_only() ? odometry_input::to_string(record.odometry.reason) : "ok",
+                options_.ntp ? "  ntp " : "", options_.ntp ? ntp_state().c_str() : "",
+                static_cast<unsigned long long>(record.dropped), record.camera_lost ? "  CAMERA LOST" : "");
+  std::fprintf(stderr, terminal() ? "\r%-110s" : "%s\n", line);
+  std::fflush(stderr);
+  status_since_ns_ = now;
+  status_poses_ = 0;
+  status_inliers_ = status_wrong_ = status_matched_ = 0;
+}
+
+bool Outputs::finish(const RunSummary& summary) {
+  if (terminal()) std::fprintf(stderr, "\n");
+  bool ok = log_.close() && !write_failed_;
+  const std::filesystem::path& out = options_.folder;
+  for (const auto& status : {eval::write_tum(out / "trajectory.tum", stamps_, estimate_),
+                             eval::write_kitti(out / "trajectory.kitti", estimate_)}) {
+    if (!status) {
+      spdlog::error("{}", status.error().message);
+      ok = false;
+    }
+  }
+  if (options_.odometry) {
+    if (auto written = wheels_.write_tum(out / "wheels.tum"); !written) {
+      spdlog::error("{}", written.error().message);
+      ok = false;
+    }
+  }
+  const bool camera_truth = options_.truth_frame == TruthFrame::kLeftCamera;
+  std::printf(
+      "frames %zu, vo failures %zu, camera lost %zu, vision only %zu, prior distrusted %zu, clock steps "
+      "%zu%s\n",
+      summary.poses, summary.vo_failures, summary.camera_lost, summary.vision_only, summary.distrusted,
+      summary.clock_steps, summary.stopped ? " (stopped by a signal)" : "");
+  std::printf("median vo step %.2f ms\n", median(step_ms_));
+  for (const QueueReport& q : summary.queues) {
+    std::printf("queue %-14s %-11s pushed %llu, dropped %llu, high water %zu\n", q.name.c_str(),
+                pipeline::to_string(q.policy), static_cast<unsigned long long>(q.statistics.pushed),
+                static_cast<unsigned long long>(q.statistics.dropped), q.statistics.high_water);
+  }
+  if (summary.exposure_to_pose.count > 0) {
+    std::printf("latency exposure -> pose: %s\n", pipeline::format(summary.exposure_to_pose).c_str());
+  }
+  std::printf("latency receive -> pose: %s\n", pipeline::format(summary.ingest_to_pose).c_str());
+  if (summary.camera_timeouts > 0 || summary.source_errors > 0) {
+    std::printf("camera timeouts %zu, source errors %zu\n", summary.camera_timeouts, summary.source_errors);
+  }
+  std::printf("trajectory: %s (%s frame)\n", (out / "trajectory.tum").c_str(),
+              camera_truth ? "left camera" : "vehicle");
+  if (options_.odometry) {
+    std::printf("wheel odometry: %s (%zu frames without a delta)\n", (out / "wheels.tum").c_str(),
+                wheels_.skipped());
+  }
+  if (truth_.size() >= 2) {
+    std::printf("%s", eval::format_metrics(eval::evaluate(estimate_with_truth_, truth_)).c_str());
+    if (auto plot =
+            eval::write_top_view(out / "top_view.png", estimate_with_truth_, truth_, options_.description);
+        !plot) {
+      spdlog::warn("{}", plot.error().message);
+    }
+    (void)eval::write_kitti(out / "groundtruth.kitti", truth_);
+  } else {
+    std::printf("no ground truth: no metrics\n");
+  }
+  std::fflush(stdout);
+  return ok;
+}
+
+}  // namespace ravon::apps

@@ -1,0 +1,67 @@
+#pragma once
+// What ravon-vo writes and shows, on the pipeline's output thread: the per-frame CSV, the trajectory (TUM and
+// KITTI) and the wheel-odometry trajectory, flow-overlay PNGs, a live window, the console's progress bar
+// (finite sources) or status line (live ones), and at the end the top-view plot and the metrics.
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "frame_log.hpp"
+#include "odometry_input/wheel_trajectory.hpp"
+#include "pipeline_run.hpp"
+#include "timesync/chrony_monitor.hpp"
+#include "trajectory_metrics.hpp"
+
+namespace ravon::apps {
+
+struct OutputOptions {
+  std::filesystem::path folder;
+  std::optional<std::filesystem::path> overlay_folder;
+  bool window = false;              // needs $DISPLAY
+  std::size_t expected_frames = 0;  // 0: live, a status line instead of a progress bar
+  TruthFrame truth_frame = TruthFrame::kVehicle;
+  std::string description;
+  std::optional<timesync::ChronyMonitorConfig> ntp;
+  bool odometry = false;  // the rig has odometry: write its trajectory
+};
+
+class Outputs final : public PoseSink {
+ public:
+  static hal::Result<std::unique_ptr<Outputs>> open(const OutputOptions& options,
+                                                    const Eigen::Isometry3d& vehicle_from_camera);
+  ~Outputs() override;
+
+  void on_pose(const PoseRecord& record) override;
+  // Writes the trajectories and the plot, flushes everything and prints the summary. False on a write error.
+  bool finish(const RunSummary& summary);
+
+  std::size_t poses() const { return stamps_.size(); }
+
+ private:
+  Outputs(const OutputOptions& options, FrameLog log, const Eigen::Isometry3d& vehicle_from_camera);
+  void console(const PoseRecord& record);
+  std::string ntp_state() const;
+
+  OutputOptions options_;
+  FrameLog log_;
+  odometry_input::WheelTrajectory wheels_;
+  std::vector<std::int64_t> stamps_;
+  eval::Trajectory estimate_, truth_, estimate_with_truth_;
+  std::vector<double> step_ms_;
+  bool write_failed_ = false;
+  bool window_open_ = false;
+  // The status line's window: poses and their inliers and wrong-flow tracks since it was last printed.
+  std::int64_t status_since_ns_ = 0;
+  int status_poses_ = 0;
+  long status_inliers_ = 0, status_wrong_ = 0, status_matched_ = 0;
+  // NTP: checked every few seconds on a thread of its own (chronyc blocks).
+  mutable std::mutex ntp_mutex_;
+  std::string ntp_;
+  std::jthread ntp_thread_;
+};
+
+}  // namespace ravon::apps

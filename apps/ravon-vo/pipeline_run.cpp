@@ -1,0 +1,294 @@
+#include "pipeline_run.hpp"
+
+#include <algorithm>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <thread>
+
+#include "pipeline/stage.hpp"
+#include "pipeline/stop_signal.hpp"
+#include "timesync/system_clock.hpp"
+#include "timesync/system_clock_step_detector.hpp"
+#include "vo/flow_overlay.hpp"
+#include "vo/stereo_odometry.hpp"
+
+namespace ravon::apps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using pipeline::BoundedQueue;
+using pipeline::Overflow;
+
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+}
+
+// One frame (or camera-gap placeholder) on its way through the stages.
+struct Item {
+  std::uint64_t index = 0;
+  std::optional<SourceFrame> frame;  // empty: the cameras sent nothing in the receive timeout
+  std::int64_t ingest_ns = 0;        // steady clock at the driver
+  std::int64_t t_ns = 0;             // after the time stage: the exposure on system time
+  bool clock_step = false;
+  std::uint32_t epoch = 0;
+  odometry_input::FramePrior prior;  // after the pairing stage
+};
+
+// The report's numbers without the per-track list (which stays with the vo, reused frame to frame).
+void copy_scalars(const vo::FrameReport& from, vo::FrameReport& to) {
+  to.sequence = from.sequence;
+  to.ok = from.ok;
+  to.failure = from.failure;
+  to.new_keyframe = from.new_keyframe;
+  to.prior_distrusted = from.prior_distrusted;
+  to.features = from.features;
+  to.tracked = from.tracked;
+  to.stereo_matched = from.stereo_matched;
+  to.inliers = from.inliers;
+  to.hypotheses_scored = from.hypotheses_scored;
+  to.reprojection_rms_px = from.reprojection_rms_px;
+  to.disparity_offset_px = from.disparity_offset_px;
+  to.gain_correction = from.gain_correction;
+  to.times = from.times;
+}
+
+int wrong_flow_tracks(const vo::FrameReport& report) {
+  return static_cast<int>(
+      std::count_if(report.tracks.begin(), report.tracks.end(),
+                    [](const vo::TrackReport& t) { return t.classification == vo::TrackClass::kWrongFlow; }));
+}
+
+class Run {
+ public:
+  Run(FrameSource& source, const odometry_input::PriorBuilder* priors,
+      const odometry_input::OdometryFeed* feed, const RunOptions& options, PoseSink& sink)
+      : source_(source),
+        priors_(priors),
+        feed_(feed),
+        options_(options),
+        sink_(sink),
+        live_(source.live()),
+        raw_("driver->time", options.queue_capacity, live_ ? Overflow::kDropOldest : Overflow::kBlock),
+        mapped_("time->pairing", options.queue_capacity, live_ ? Overflow::kDropOldest : Overflow::kBlock),
+        paired_("pairing->vo", options.queue_capacity, live_ ? Overflow::kDropOldest : Overflow::kBlock),
+        poses_("vo->output", options.queue_capacity, Overflow::kBlock) {}
+
+  hal::Result<RunSummary> run() {
+    auto mapper = timesync::ClockMapper::create(
+        options_.camera_clock, options_.step_signal != nullptr ? options_.step_signal : &own_step_signal_);
+    if (!mapper) return tl::unexpected(mapper.error());
+    auto odometry = vo::StereoOdometry::create(calibration(), options_.vo);
+    if (!odometry) return tl::unexpected(odometry.error());
+    if (auto started = source_.start(); !started) return tl::unexpected(started.error());
+    {
+      pipeline::Stage driver("driver", [&](const std::stop_token&) { drive(); });
+      pipeline::Stage time("time", [&](const std::stop_token&) { map_time(*mapper); });
+      pipeline::Stage pairing("pairing", [&](const std::stop_token&) { pair(); });
+      pipeline::Stage vo("vo", [&](const std::stop_token&) { run_vo(std::move(*odometry)); });
+      output();
+    }
+    for (const auto* q : {&raw_, &mapped_, &paired_}) {
+      summary_.queues.push_back({q->name(), q->policy(), q->statistics()});
+    }
+    summary_.queues.push_back({poses_.name(), poses_.policy(), poses_.statistics()});
+    summary_.exposure_to_pose = exposure_to_pose_.summary();
+    summary_.ingest_to_pose = ingest_to_pose_.summary();
+    summary_.stopped = pipeline::stop_requested();
+    return summary_;
+  }
+
+ private:
+  const hal::StereoCalibration& calibration() const {
+    return options_.calibration ? *options_.calibration : source_.calibration();
+  }
+
+  void drive() {
+    std::uint64_t index = 0;
+    std::int64_t last_ns = steady_ns();
+    const std::int64_t gap_ns = std::chrono::nanoseconds(options_.receive_timeout).count();
+    while (!pipeline::stop_requested() && (options_.max_frames == 0 || index < options_.max_frames)) {
+      auto frame = source_.next();
+      const std::int64_t now = steady_ns();
+      Item item;
+      item.ingest_ns = now;
+      if (!frame) {
+        const hal::ErrorCode code = frame.error().code;
+        if (code == hal::ErrorCode::kEndOfStream) break;
+        if (!live_) {
+          source_error_ = frame.error();
+          break;
+        }
+        if (code == hal::ErrorCode::kTimeout) {
+          ++summary_.camera_timeouts;
+        } else {
+          ++summary_.source_errors;
+        }
+        // A camera gap: one placeholder per receive timeout, however fast the driver reports it.
+        if (now - last_ns < gap_ns) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+          continue;
+        }
+      } else {
+        item.frame = std::move(*frame);
+      }
+      last_ns = now;
+      item.index = index++;
+      raw_.push(std::move(item));
+    }
+    source_.stop();
+    raw_.close();
+  }
+
+  void map_time(timesync::ClockMapper& mapper) {
+    timesync::SystemClockStepDetector detector(
+        options_.clock_step_threshold_ns,
+        options_.step_signal != nullptr ? options_.step_signal : &own_step_signal_);
+    pipeline::run_transform(raw_, mapped_, [&](Item& item) -> std::optional<Item> {
+      if (live_) detector.check();
+      if (!item.frame) {
+        item.t_ns = timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
+        return std::move(item);
+      }
+      item.t_ns = item.frame->t_ns;
+      if (source_.clock() == SourceClock::kDataset) return std::move(item);
+      hal::Stamps& stamps = item.frame->stereo.left.stamps;
+      if (auto mapped = mapper.stamp(stamps)) {
+        item.t_ns = mapped->system.ns;
+        item.clock_step = mapped->has(timesync::MapFlag::kClockStep);
+        item.epoch = mapped->epoch;
+        item.frame->stereo.right.stamps.system = mapped->system;
+      }
+      return std::move(item);
+    });
+  }
+
+  void pair() {
+    std::optional<hal::SystemTime> previous;
+    std::uint32_t previous_epoch = 0;
+    pipeline::run_transform(mapped_, paired_, [&](Item& item) -> std::optional<Item> {
+      const hal::SystemTime now{item.t_ns};
+      if (priors_ != nullptr) {
+        if (feed_ != nullptr) {
+          feed_->wait_for(now, live_ ? options_.odometry_wait : std::chrono::milliseconds(5000));
+        }
+        item.prior = priors_->build(previous, now);
+        // The frames on both sides of a re-anchoring are on different mappings: no delta across it.
+        if (previous && item.epoch != previous_epoch && !item.prior.vision_only()) {
+          item.prior = {};
+          item.prior.reason = odometry_input::NoPrior::kGap;
+          item.prior.gap_cause = "camera clock re-anchored";
+        }
+      }
+      previous = now;
+      previous_epoch = item.epoch;
+      return std::move(item);
+    });
+  }
+
+  void run_vo(vo::StereoOdometry first) {
+    std::optional<vo::StereoOdometry> odometry(std::move(first));
+    std::optional<vo::OdometryGate> gate;
+    gate.emplace(options_.gate, options_.vo, odometry->geometry());
+    odometry->set_track_filter(&*gate);
+    const Eigen::Isometry3d vehicle_from_camera = odometry->vehicle_from_camera();
+    const Eigen::Isometry3d camera_from_vehicle = vehicle_from_camera.inverse();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    bool first_frame = true, after_gap = false;
+    while (auto item = paired_.pop()) {
+      PoseRecord record;
+      record.index = item->index;
+      record.t_ns = item->t_ns;
+      record.clock_step = item->clock_step;
+      record.clock_epoch = item->epoch;
+      record.odometry = item->prior;
+      const vo::MotionPrior* prior = item->prior.prior ? &*item->prior.prior : nullptr;
+      Eigen::Isometry3d delta = prior != nullptr ? prior->camera_delta : Eigen::Isometry3d::Identity();
+      if (!item->frame) {
+        record.camera_lost = true;
+        after_gap = !first_frame;
+      } else {
+        if (after_gap) {
+          // The last images are a gap old: the VO starts again from this frame, the odometry bridged the gap.
+          auto fresh = vo::StereoOdometry::create(calibration(), options_.vo);
+          if (fresh) {
+            odometry.emplace(std::move(*fresh));
+            gate.emplace(options_.gate, options_.vo, odometry->geometry());
+            odometry->set_track_filter(&*gate);
+          }
+          record.vo_restarted = true;
+          after_gap = false;
+          odometry->step(item->frame->stereo, nullptr);
+        } else {
+          const vo::StepResult step = odometry->step(item->frame->stereo, prior);
+          record.vo_ok = step.ok;
+          if (step.ok) {
+            delta = step.camera_delta;
+          } else if (!first_frame) {
+            ++summary_.vo_failures;
+          }
+        }
+        const vo::FrameReport& report = odometry->report();
+        copy_scalars(report, record.report);
+        record.wrong_flow = wrong_flow_tracks(report);
+        if (options_.overlay) {
+          const hal::Image& image = item->frame->stereo.left.image;
+          const cv::Mat left(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
+                             image.stride());
+          vo::draw_flow_overlay(left, report, record.overlay);
+        }
+        record.truth = item->frame->truth;
+        first_frame = false;
+      }
+      pose = pose * delta.inverse();
+      record.camera_pose = pose;
+      record.vehicle_pose = vehicle_from_camera * pose * camera_from_vehicle;
+      record.ingest_to_pose_ns = steady_ns() - item->ingest_ns;
+      if (live_) record.exposure_to_pose_ns = timesync::system_now().ns - item->t_ns;
+      record.dropped =
+          raw_.statistics().dropped + mapped_.statistics().dropped + paired_.statistics().dropped;
+      poses_.push(std::move(record));
+    }
+    poses_.close();
+  }
+
+  void output() {
+    bool first = true;
+    while (auto record = poses_.pop()) {
+      ++summary_.poses;
+      if (record->camera_lost) ++summary_.camera_lost;
+      if (!first && record->odometry.vision_only()) ++summary_.vision_only;
+      if (record->report.prior_distrusted) ++summary_.distrusted;
+      if (record->clock_step) ++summary_.clock_steps;
+      ingest_to_pose_.add(record->ingest_to_pose_ns);
+      if (record->exposure_to_pose_ns) exposure_to_pose_.add(*record->exposure_to_pose_ns);
+      sink_.on_pose(*record);
+      first = false;
+    }
+    if (source_error_) summary_.error = source_error_;
+  }
+
+  FrameSource& source_;
+  const odometry_input::PriorBuilder* priors_;
+  const odometry_input::OdometryFeed* feed_;
+  const RunOptions& options_;
+  PoseSink& sink_;
+  const bool live_;
+  timesync::ClockStepSignal own_step_signal_;
+  BoundedQueue<Item> raw_, mapped_, paired_;
+  BoundedQueue<PoseRecord> poses_;
+  RunSummary
+      summary_;  // counters: the driver's two before it closes its queue, the rest on the output thread
+  std::optional<hal::Error> source_error_;  // driver thread, read after the driver's queue closed
+  pipeline::LatencyStats exposure_to_pose_, ingest_to_pose_;
+};
+
+}  // namespace
+
+hal::Result<RunSummary> run_pipeline(FrameSource& source, const odometry_input::PriorBuilder* priors,
+                                     const odometry_input::OdometryFeed* feed, const RunOptions& options,
+                                     PoseSink& sink) {
+  Run run(source, priors, feed, options, sink);
+  return run.run();
+}
+
+}  // namespace ravon::apps

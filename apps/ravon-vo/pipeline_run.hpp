@@ -1,0 +1,114 @@
+#pragma once
+// ravon-vo's pipeline: one thread per stage, joined by bounded queues (apps/pipeline):
+//   driver -> time mapping -> pairing with odometry -> vo (rectification included) -> outputs.
+//  - driver: pulls the source. On a live source a receive that times out is a camera gap: the driver sends a
+//    placeholder so the pose goes on with the odometry alone, flagged camera_lost.
+//  - time mapping: maps the left camera's device stamp onto system time (timesync::ClockMapper following the
+//    clock-step signal; SystemClockStepDetector raises it on live sources). Datasets keep their own stamps.
+//  - pairing: waits a bounded time for the odometry that covers the frame, and builds the motion prior
+//    between the previous frame and this one (odometry_input::PriorBuilder), or says why there is none.
+//  - vo: vo::StereoOdometry with the odometry gate, and the pose chaining of DESIGN.md step 8 (the odometry
+//    carries the pose where vision fails or the cameras are gone). StereoOdometry::step rectifies inside,
+//    so rectification runs on this thread and is not a stage of its own.
+//  - outputs: the sink (files, console) on its own thread, so writing never holds the vo.
+// Live sources: the queues between the first four stages drop their oldest frame when full (counted per
+// queue). Finite sources: every queue blocks, nothing is lost, and the result equals a plain loop's.
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <opencv2/core/mat.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frame_source.hpp"
+#include "hal/result.hpp"
+#include "odometry_input/odometry_feed.hpp"
+#include "odometry_input/prior_builder.hpp"
+#include "pipeline/bounded_queue.hpp"
+#include "pipeline/latency_stats.hpp"
+#include "timesync/clock_mapper.hpp"
+#include "timesync/clock_step_signal.hpp"
+#include "vo/frame_report.hpp"
+#include "vo/odometry_gate.hpp"
+#include "vo/params.hpp"
+
+namespace ravon::apps {
+
+struct RunOptions {
+  std::size_t queue_capacity = 4;
+  // Live sources: a receive that waits this long without a pair is one camera-lost placeholder frame.
+  std::chrono::milliseconds receive_timeout{200};
+  // Pairing: the longest wait for the odometry covering a frame (rig time.pairing_wait_ms).
+  std::chrono::milliseconds odometry_wait{50};
+  timesync::ClockMapperConfig camera_clock;
+  // Followed by the camera clock mapper; null: the pipeline's own. On live sources the time stage runs a
+  // SystemClockStepDetector that raises it.
+  timesync::ClockStepSignal* step_signal = nullptr;
+  std::int64_t clock_step_threshold_ns = 50'000'000;
+  std::size_t max_frames = 0;  // 0: all
+  // The VO's calibration when it differs from the source's (a rig's vehicle_from_camera); absent: the
+  // source's.
+  std::optional<hal::StereoCalibration> calibration;
+  vo::OdometryParams vo;
+  vo::GateParams gate;
+  bool overlay = false;  // draw the flow overlay into each record
+};
+
+// One pose, as the output stage sees it.
+struct PoseRecord {
+  std::uint64_t index = 0;    // frames and placeholders in source order
+  std::int64_t t_ns = 0;      // the exposure on system time (datasets: their stamp)
+  bool camera_lost = false;   // no images: the pose is the odometry's
+  bool vo_restarted = false;  // the first frame after a camera gap: the VO started again
+  bool clock_step = false;    // the camera clock mapper re-anchored at this frame
+  std::uint32_t clock_epoch = 0;
+  odometry_input::FramePrior odometry;  // the prior built for this frame (or why there is none)
+  bool vo_ok = false;
+  int wrong_flow = 0;      // tracks the gate classified as wrong optical flow
+  vo::FrameReport report;  // without the per-track list
+  Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();   // world_from_camera (first frame)
+  Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();  // world_from_vehicle (first frame)
+  std::optional<Eigen::Isometry3d> truth;
+  std::optional<std::int64_t> exposure_to_pose_ns;  // sources stamped on this host's system clock
+  std::int64_t ingest_to_pose_ns = 0;               // from the driver's receive to the pose
+  std::uint64_t dropped = 0;                        // frames the queues dropped so far
+  cv::Mat overlay;                                  // RunOptions::overlay, frames with images
+};
+
+class PoseSink {
+ public:
+  virtual ~PoseSink() = default;
+  // On the output thread, in order.
+  virtual void on_pose(const PoseRecord& record) = 0;
+};
+
+struct QueueReport {
+  std::string name;
+  pipeline::Overflow policy = pipeline::Overflow::kBlock;
+  pipeline::QueueStatistics statistics;
+};
+
+struct RunSummary {
+  std::size_t poses = 0;
+  std::size_t vo_failures = 0;  // frames with images whose VO step failed (the first frame not counted)
+  std::size_t camera_lost = 0;
+  std::size_t vision_only = 0;  // frames without an odometry prior (the first frame not counted)
+  std::size_t distrusted = 0;
+  std::size_t clock_steps = 0;
+  std::size_t camera_timeouts = 0;
+  std::size_t source_errors = 0;
+  std::vector<QueueReport> queues;
+  pipeline::LatencySummary exposure_to_pose, ingest_to_pose;
+  bool stopped = false;             // a stop request (SIGINT/SIGTERM) ended the run
+  std::optional<hal::Error> error;  // a finite source that failed
+};
+
+// Runs until the source ends, max_frames, or pipeline::stop_requested(). `priors` and `feed` may be null
+// (no odometry); they must outlive the call.
+hal::Result<RunSummary> run_pipeline(FrameSource& source, const odometry_input::PriorBuilder* priors,
+                                     const odometry_input::OdometryFeed* feed, const RunOptions& options,
+                                     PoseSink& sink);
+
+}  // namespace ravon::apps

@@ -1,0 +1,101 @@
+#include "rig_setup.hpp"
+
+#include "drivers/aravis/stereo_camera.hpp"
+#include "mocks/can/sim_wheel_geometry.hpp"
+#include "mocks/dataset/opencv_stereo_calibration.hpp"
+#include "odometry_input/rig_source.hpp"
+#include "vo/hal_transform.hpp"
+#include "vo/stereo_odometry.hpp"
+
+namespace ravon::apps {
+namespace {
+
+hal::Result<std::unique_ptr<FrameSource>> open_cameras(const rig::RigConfig& rig,
+                                                       std::chrono::milliseconds receive_timeout) {
+  if (!rig.calibration || rig.calibration->format != rig::CalibrationFormat::kOpenCv) {
+    return hal::make_error(hal::ErrorCode::kConfig,
+                           "rig '" + rig.name + "': source gige needs calibration.format opencv");
+  }
+  auto calibration = mocks::dataset::load_opencv_stereo_calibration(rig.calibration->path);
+  if (!calibration) return tl::unexpected(calibration.error());
+  auto camera = aravis::AravisStereoCamera::open(*rig.cameras);
+  if (!camera) return tl::unexpected(camera.error());
+  return open_camera(std::move(*camera), *calibration,
+                     "GigE Vision pair " + rig.cameras->left.id + " + " + rig.cameras->right.id,
+                     receive_timeout);
+}
+
+hal::Result<std::unique_ptr<FrameSource>> open_frames(const rig::RigConfig& rig,
+                                                      std::chrono::milliseconds receive_timeout) {
+  switch (rig.source.kind) {
+    case rig::SourceKind::kSim:
+      return open_simulation(rig.source.sim);
+    case rig::SourceKind::kGige:
+      return open_cameras(rig, receive_timeout);
+    case rig::SourceKind::kKitti:
+    case rig::SourceKind::kAsl:
+    case rig::SourceKind::kRecording:
+      return open_dataset(rig.source.folder);
+  }
+  return hal::make_error(hal::ErrorCode::kConfig, "rig '" + rig.name + "': unknown source kind");
+}
+
+}  // namespace
+
+rig::RigConfig simulated_rig(const mocks::sim::SimConfig& sim) {
+  rig::RigConfig rig;
+  rig.name = "sim";
+  rig.source.kind = rig::SourceKind::kSim;
+  rig.source.sim = sim;
+  rig.can.backend = rig::CanBackend::kMock;
+  rig.wheels = mocks::can::wheel_geometry_of(sim.wheels);
+  rig.time.camera_clock.transport_latency_ns = sim.camera_clock.latency_ns;
+  rig.time.dsp_clock.transport_latency_ns = sim.wheels.latency_ns;
+  return rig;
+}
+
+rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder) {
+  rig::RigConfig rig;
+  rig.name = folder.filename().string();
+  rig.source.kind = kind;
+  rig.source.folder = folder;
+  return rig;
+}
+
+hal::Result<Setup> open_rig(const rig::RigConfig& rig) {
+  Setup setup;
+  RunOptions& options = setup.options;
+  options.camera_clock = rig.time.camera_clock;
+  options.odometry_wait = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::nanoseconds(rig.time.pairing.max_wait_ns));
+  options.vo = rig.vo;
+  options.gate = rig.filter.gate;
+  if (rig.cameras) {
+    // Two frame periods without a pair is a camera gap.
+    const double rate = rig.cameras->left.frame_rate_hz.value_or(10.0);
+    options.receive_timeout = std::chrono::milliseconds(static_cast<int>(2000.0 / (rate > 0 ? rate : 10.0)));
+  }
+  auto frames = open_frames(rig, options.receive_timeout);
+  if (!frames) return tl::unexpected(frames.error());
+  setup.frames = std::move(*frames);
+
+  hal::StereoCalibration calibration = setup.frames->calibration();
+  if (rig.vehicle_from_camera) calibration.body_from_left = *rig.vehicle_from_camera;
+  auto probe = vo::StereoOdometry::create(calibration, rig.vo);
+  if (!probe) return tl::unexpected(probe.error());
+  setup.vehicle_from_camera = probe->vehicle_from_camera();
+  options.calibration = calibration;
+
+  if (rig.can.backend == rig::CanBackend::kNone) return setup;
+  auto odometry = odometry_input::make_rig_source(rig, setup.frames->simulated_wheels());
+  if (!odometry) return tl::unexpected(odometry.error());
+  if (!odometry->source) return setup;
+  const odometry_input::FeedConfig feed_config = odometry_input::feed_config_of(*odometry);
+  auto feed = odometry_input::OdometryFeed::start(std::move(odometry->source), feed_config);
+  if (!feed) return tl::unexpected(feed.error());
+  setup.feed = std::move(*feed);
+  setup.priors.emplace(setup.feed.get(), setup.vehicle_from_camera, odometry_input::prior_config_of(rig));
+  return setup;
+}
+
+}  // namespace ravon::apps

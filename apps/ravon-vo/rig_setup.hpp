@@ -1,0 +1,34 @@
+#pragma once
+// From a rig configuration to what the pipeline runs: the frame source, the odometry feed and prior
+// builder (when the rig has odometry), and the pipeline's time, VO and filter settings. --sim, --kitti and
+// --asl without a rig file are rigs too (simulated_rig, dataset_rig).
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "frame_source.hpp"
+#include "hal/result.hpp"
+#include "odometry_input/odometry_feed.hpp"
+#include "odometry_input/prior_builder.hpp"
+#include "pipeline_run.hpp"
+#include "rig/rig_config.hpp"
+
+namespace ravon::apps {
+
+struct Setup {
+  std::unique_ptr<FrameSource> frames;
+  std::unique_ptr<odometry_input::OdometryFeed> feed;  // null: no odometry
+  std::optional<odometry_input::PriorBuilder> priors;
+  Eigen::Isometry3d vehicle_from_camera = Eigen::Isometry3d::Identity();  // of the rectified left camera
+  RunOptions options;
+};
+
+// The built-in simulated world with its DSP on a mock bus, as apps/rig/examples/sim.yaml describes it.
+rig::RigConfig simulated_rig(const mocks::sim::SimConfig& sim);
+// A KITTI or ASL folder, vision only.
+rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder);
+
+// Opens the source and starts the odometry feed.
+hal::Result<Setup> open_rig(const rig::RigConfig& rig);
+
+}  // namespace ravon::apps
