@@ -4,13 +4,13 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "mocks/dataset/kitti.hpp"
 #include "mocks/dataset/playback_stereo_camera.hpp"
 #include "mocks/recording/recording_writer.hpp"
+#include "test_support/shared_data.hpp"
 
 namespace {
 
@@ -18,10 +18,7 @@ namespace fs = std::filesystem;
 using namespace ravon;
 
 fs::path kitti_sequence() {
-  const char* shared = std::getenv("RAVON_SHARED_DATA");
-  const fs::path root =
-      shared != nullptr ? fs::path(shared) : fs::path(RAVON_SOURCE_DIR) / ".." / "shared" / "data";
-  return root / "kitti" / "sequences" / "06";
+  return test_support::shared_data() / "kitti" / "sequences" / "06";
 }
 
 void BM_KittiPlayback(benchmark::State& state) {

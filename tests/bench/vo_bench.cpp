@@ -16,6 +16,7 @@
 
 #include "mocks/dataset/image_files.hpp"
 #include "mocks/dataset/kitti.hpp"
+#include "test_support/shared_data.hpp"
 #include "vo/stereo_odometry.hpp"
 
 extern "C" {
@@ -72,10 +73,7 @@ struct Excerpt {
 const Excerpt* excerpt() {
   static const Excerpt* loaded = [] {
     static Excerpt e;
-    const char* root = std::getenv("RAVON_SHARED_DATA");
-    const std::filesystem::path folder =
-        std::filesystem::path(root != nullptr ? root : RAVON_SOURCE_DIR "/../shared/data") /
-        "kitti/sequences/06";
+    const std::filesystem::path folder = test_support::shared_data() / "kitti/sequences/06";
     auto dataset = mocks::dataset::load_kitti_sequence(folder);
     if (!dataset) return static_cast<const Excerpt*>(nullptr);
     e.calibration = dataset->calibration;

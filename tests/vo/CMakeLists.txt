@@ -5,6 +5,7 @@ target_link_libraries(vo_test_synthetic PUBLIC ravon::vo opencv_imgproc)
 ravon_add_test(vo_tests
   SOURCES
     feature_detector_test.cpp
+    frame_loss_test.cpp
     pose_refiner_test.cpp
     preemptive_ransac_test.cpp
     rectifier_test.cpp
@@ -16,7 +17,7 @@ ravon_add_test(vo_tests
 
 # Runs the real data in ../shared/data (skipped without it); ~2 s in a normal build.
 ravon_add_test(vo_data_tests SOURCES data_regression_test.cpp
-  LINKS ravon::vo ravon::mocks_dataset ravon_trajectory_tools LABELS data)
+  LINKS ravon::vo ravon::mocks_dataset ravon_trajectory_tools ravon::test_support LABELS data)
 
 # Renders ~156 frames with Mesa's llvmpipe (~10 s in a normal build; label sim).
 ravon_add_test(vo_sim_tests SOURCES sim_track_test.cpp

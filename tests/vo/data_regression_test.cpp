@@ -2,11 +2,11 @@
 // excerpt against its ground truth, and the nearly still EuRoC head for drift while standing.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "mocks/dataset/image_files.hpp"
 #include "mocks/dataset/stereo_dataset.hpp"
+#include "test_support/shared_data.hpp"
 #include "trajectory_metrics.hpp"
 #include "vo/hal_transform.hpp"
 #include "vo/stereo_odometry.hpp"
@@ -14,11 +14,7 @@
 namespace ravon::vo {
 namespace {
 
-std::filesystem::path shared_data() {
-  const char* root = std::getenv("RAVON_SHARED_DATA");
-  return root != nullptr ? std::filesystem::path(root)
-                         : std::filesystem::path(RAVON_SOURCE_DIR "/../shared/data");
-}
+using test_support::shared_data;
 
 struct RunResult {
   eval::Trajectory camera, vehicle;
