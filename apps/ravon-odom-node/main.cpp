@@ -11,12 +11,13 @@
 #include <memory>
 #include <string>
 
-#include "can_source.hpp"
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/dds/host_clock.hpp"
 #include "drivers/dds/odometry_publisher.hpp"
 #include "drivers/dds/vo_publisher.hpp"
 #include "mock_dsp.hpp"
+#include "odometry_input/can_source.hpp"
+#include "sim_source.hpp"
 #include "synthetic_source.hpp"
 
 namespace {
@@ -37,6 +38,7 @@ struct Options {
   double duration_s = 0;
   double wait_for_subscriber_s = 0;
   std::string dds_config;
+  odom_node::SimSourceConfig sim;
 };
 
 bool stop_requested(const sigset_t& signals) {
@@ -46,7 +48,7 @@ bool stop_requested(const sigset_t& signals) {
 
 // The source and, for mock-can, the simulated DSP that feeds it (declared after it, so it stops first).
 struct Source {
-  std::unique_ptr<odom_node::OdometrySource> source;
+  std::unique_ptr<odometry_input::OdometrySource> source;
   std::unique_ptr<odom_node::MockDsp> mock_dsp;
 };
 
@@ -56,17 +58,25 @@ hal::Result<Source> make_source(const Options& options) {
     made.source = std::make_unique<odom_node::SyntheticSource>(options.drive, options.rate_hz);
     return made;
   }
+  if (options.source == "sim") {
+    odom_node::SimSourceConfig sim = options.sim;
+    sim.clock = options.clock;
+    auto source = odom_node::SimSource::create(sim);
+    if (!source) return tl::unexpected(source.error());
+    made.source = std::move(*source);
+    return made;
+  }
   if (options.source == "slcan") {
     auto bus = std::make_unique<drivers::can::SlcanBus>(drivers::can::SlcanConfig{
         options.slcan_device, options.can_bitrate, true, std::chrono::milliseconds(500)});
-    auto can = odom_node::CanSource::create(std::move(bus), options.geometry, options.clock);
+    auto can = odometry_input::CanSource::create(std::move(bus), options.geometry, options.clock);
     if (!can) return tl::unexpected(can.error());
     made.source = std::move(*can);
     return made;
   }
   auto bus = std::make_unique<mocks::can::ScriptedCanBus>();
   mocks::can::ScriptedCanBus& bus_ref = *bus;
-  auto can = odom_node::CanSource::create(std::move(bus), options.geometry, options.clock);
+  auto can = odometry_input::CanSource::create(std::move(bus), options.geometry, options.clock);
   if (!can) return tl::unexpected(can.error());
   made.source = std::move(*can);
   made.mock_dsp =
@@ -166,11 +176,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--frame", options.publisher.frames.frame, "header.frame_id")->capture_default_str();
   app.add_option("--child-frame", options.publisher.frames.child, "child_frame_id")->capture_default_str();
-  app.add_option(
-         "--source", options.source,
-         "synthetic: a scripted drive; slcan: the encoder DSP behind an SLCAN adapter; mock-can: a "
-         "simulated DSP driving the scripted path on a mock bus, through the real decoder and kinematics")
-      ->check(CLI::IsMember({"synthetic", "slcan", "mock-can"}))
+  app.add_option("--source", options.source,
+                 "synthetic: a scripted drive; slcan: the encoder DSP behind an SLCAN adapter; mock-can: a "
+                 "simulated DSP driving the scripted path on a mock bus, through the real decoder and "
+                 "kinematics; sim: the "
+                 "simulated world's encoder DSP (--scenario), stamped on the simulator's host clock")
+      ->check(CLI::IsMember({"synthetic", "slcan", "mock-can", "sim"}))
       ->capture_default_str();
   auto* drive_group = app.add_option_group("drive", "the scripted drive (synthetic, mock-can)");
   std::string drive = "circle";
@@ -183,6 +194,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   drive_group->add_option("--rate", options.rate_hz, "samples per second")
       ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  auto* sim_group = app.add_option_group("sim", "the simulated world's DSP (sim)");
+  std::string scenario = "track20";
+  sim_group->add_option("--scenario", scenario, "track20, loop, stop or slip")->capture_default_str();
+  sim_group->add_option("--seed", options.sim.world.seed, "the simulated world's seed")
+      ->capture_default_str();
+  sim_group->add_option("--sim-speed", options.sim.speed, "playback rate against real time")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sim_group
+      ->add_option("--sim-start", options.sim.start_s,
+                   "true time (s) of the first sample played, as a node started (or restarted) late")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   auto* can_group = app.add_option_group("can", "the CAN bus and the vehicle (slcan, mock-can)");
   can_group->add_option("--slcan-device", options.slcan_device, "the SLCAN adapter's tty, e.g. /dev/ttyACM0");
@@ -213,6 +237,12 @@ int main(int argc, char** argv) {
   options.clock.transport_latency_ns = static_cast<std::int64_t>(dsp_latency_us * 1000);
   options.drive.shape = drive == "line" ? odom_node::DriveShape::kLine : odom_node::DriveShape::kCircle;
   options.geometry.effective_track_m = options.geometry.track_m;
+  if (auto parsed = mocks::sim::scenario_from_name(scenario); parsed) {
+    options.sim.world.scenario = *parsed;
+  } else {
+    spdlog::error("--scenario: {}", parsed.error().message);
+    return 2;
+  }
 
   const auto refuse = [](const std::string& why) {
     spdlog::error("{}", why);

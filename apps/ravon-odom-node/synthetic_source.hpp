@@ -2,12 +2,12 @@
 // The synthetic drive played in real time at a fixed rate.
 #include <cstdint>
 
-#include "odometry_source.hpp"
+#include "odometry_input/odometry_source.hpp"
 #include "synthetic_drive.hpp"
 
 namespace ravon::odom_node {
 
-class SyntheticSource final : public OdometrySource {
+class SyntheticSource final : public odometry_input::OdometrySource {
  public:
   SyntheticSource(const SyntheticDriveConfig& drive, double rate_hz);
 

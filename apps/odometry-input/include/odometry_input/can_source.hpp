@@ -6,17 +6,18 @@
 #include "drivers/can/dsp_decoder.hpp"
 #include "drivers/can/wheel_odometry.hpp"
 #include "hal/can_bus.hpp"
-#include "odometry_source.hpp"
+#include "odometry_input/odometry_source.hpp"
 #include "timesync/clock_mapper.hpp"
 
-namespace ravon::odom_node {
+namespace ravon::odometry_input {
 
 class CanSource final : public OdometrySource {
  public:
   // Starts `bus`; kConfig for a geometry the kinematics or a clock configuration the mapper refuse.
   static hal::Result<std::unique_ptr<CanSource>> create(std::unique_ptr<hal::CanBus> bus,
                                                         const drivers::can::WheelGeometry& geometry,
-                                                        const timesync::ClockMapperConfig& clock);
+                                                        const timesync::ClockMapperConfig& clock,
+                                                        const drivers::can::DspDecoderConfig& decoder = {});
   ~CanSource() override;
 
   // kInvalidData for a sample whose DSP time the mapper refused (the error says why); the next one may do.
@@ -25,9 +26,9 @@ class CanSource final : public OdometrySource {
   const drivers::can::DspDecoderStatistics& decoder_statistics() const { return decoder_.statistics(); }
 
  private:
-  CanSource(std::unique_ptr<hal::CanBus> bus, drivers::can::WheelOdometry odometry,
-            timesync::ClockMapper mapper)
-      : bus_(std::move(bus)), odometry_(std::move(odometry)), mapper_(std::move(mapper)) {}
+  CanSource(std::unique_ptr<hal::CanBus> bus, const drivers::can::DspDecoderConfig& decoder,
+            drivers::can::WheelOdometry odometry, timesync::ClockMapper mapper)
+      : bus_(std::move(bus)), decoder_(decoder), odometry_(std::move(odometry)), mapper_(std::move(mapper)) {}
 
   std::unique_ptr<hal::CanBus> bus_;
   drivers::can::DspDecoder decoder_;
@@ -36,4 +37,4 @@ class CanSource final : public OdometrySource {
   timesync::MappedTime last_mapped_;
 };
 
-}  // namespace ravon::odom_node
+}  // namespace ravon::odometry_input

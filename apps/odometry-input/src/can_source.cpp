@@ -1,16 +1,18 @@
-#include "can_source.hpp"
+#include "odometry_input/can_source.hpp"
 
-namespace ravon::odom_node {
+namespace ravon::odometry_input {
 
 hal::Result<std::unique_ptr<CanSource>> CanSource::create(std::unique_ptr<hal::CanBus> bus,
                                                           const drivers::can::WheelGeometry& geometry,
-                                                          const timesync::ClockMapperConfig& clock) {
+                                                          const timesync::ClockMapperConfig& clock,
+                                                          const drivers::can::DspDecoderConfig& decoder) {
   auto odometry = drivers::can::WheelOdometry::create(geometry);
   if (!odometry) return tl::unexpected(odometry.error());
   auto mapper = timesync::ClockMapper::create(clock);
   if (!mapper) return tl::unexpected(mapper.error());
   if (auto started = bus->start(); !started) return tl::unexpected(started.error());
-  return std::unique_ptr<CanSource>(new CanSource(std::move(bus), std::move(*odometry), std::move(*mapper)));
+  return std::unique_ptr<CanSource>(
+      new CanSource(std::move(bus), decoder, std::move(*odometry), std::move(*mapper)));
 }
 
 CanSource::~CanSource() {
@@ -25,7 +27,7 @@ hal::Result<hal::OdometrySample> CanSource::next(std::chrono::milliseconds timeo
     if (left.count() <= 0) return hal::make_error(hal::ErrorCode::kTimeout, "no complete DSP sample in time");
     auto frame = bus_->receive(left);
     if (!frame) return tl::unexpected(frame.error());
-    // Refused frames are counted in the decoder's statistics, which the node reports at exit.
+    // Refused frames are counted in the decoder's statistics.
     const drivers::can::DspDecodeResult decoded = decoder_.push(*frame);
     if (!decoded.sample) continue;
     hal::WheelSample sample = *decoded.sample;
@@ -42,4 +44,4 @@ drivers::dds::TimeHealth CanSource::time_health(hal::SystemTime now) const {
           s.outliers, s.resets, s.clock_steps};
 }
 
-}  // namespace ravon::odom_node
+}  // namespace ravon::odometry_input
