@@ -14,17 +14,17 @@ constexpr const char* kHeader =
     "scenario,seed,coverage_target,coverage_measured,mode,frames,path_m,end_drift_percent,ate_m,failures,"
     "wrong_flow_recall,wrong_flow_precision,truly_wrong_tracks,rejected_tracks,slip_frames,slip_frames_"
     "flagged,"
-    "distrusted_frames,stuck_frames,stuck_frames_flagged,median_step_ms";
+    "distrusted_frames,stuck_frames,stuck_frames_flagged,overruled_frames,bridged_frames,median_step_ms";
 
 std::string row(const CellResult& c, const char* mode, const ModeResult& m) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%.1f",
+                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%d,%d,%.1f",
                 mocks::sim::to_string(c.options.scenario), static_cast<unsigned long long>(c.options.seed),
                 c.options.coverage, c.measured_coverage, mode, m.frames, m.path_length_m, m.end_drift_percent,
                 m.ate_m, m.failures, m.recall(), m.precision(), m.truly_wrong, m.rejected, m.slip_frames,
                 m.slip_frames_flagged, m.distrusted_frames, m.stuck_frames, m.stuck_frames_flagged,
-                m.median_step_ms);
+                m.overruled_frames, m.bridged_frames, m.median_step_ms);
   return buffer;
 }
 
@@ -32,22 +32,26 @@ std::string row(const CellResult& c, const char* mode, const ModeResult& m) {
 
 void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-8s %5s %5s %-4s %6s %7s %7s %5s %7s %7s %8s %8s %6s\n", "scenario",
-                "cov%", "meas%", "mode", "frames", "drift%", "ATE_m", "fails", "recall", "precis", "slipfr",
-                "flagged", "ms");
+  std::snprintf(line, sizeof line, "%-8s %5s %5s %-4s %6s %7s %7s %5s %5s %5s %7s %7s %8s %8s %6s\n",
+                "scenario", "cov%", "meas%", "mode", "frames", "drift%", "ATE_m", "fails", "overr", "bridg",
+                "recall", "precis", "slipfr", "flagged", "ms");
   out << line;
   for (const CellResult& c : cells) {
     for (const auto& [name, m] : {std::pair{"off", &c.off}, std::pair{"on", &c.on}}) {
       std::snprintf(line, sizeof line,
-                    "%-8s %5.0f %5.1f %-4s %6d %7.2f %7.3f %5d %7.3f %7.3f %8d %8d %6.1f\n",
+                    "%-8s %5.0f %5.1f %-4s %6d %7.2f %7.3f %5d %5d %5d %7.3f %7.3f %8d %8d %6.1f\n",
                     mocks::sim::to_string(c.options.scenario), 100 * c.options.coverage,
                     100 * c.measured_coverage, name, m->frames, m->end_drift_percent, m->ate_m, m->failures,
-                    m->recall(), m->precision(), m->slip_frames, m->slip_frames_flagged, m->median_step_ms);
+                    m->overruled_frames, m->bridged_frames, m->recall(), m->precision(), m->slip_frames,
+                    m->slip_frames_flagged, m->median_step_ms);
       out << line;
     }
   }
   out << "recall/precision: filter on = the odometry gate's wrong-flow verdicts; filter off = RANSAC's "
-         "outliers.\n";
+         "outliers.\noverr: filter-on steps whose vision pose left the trusted odometry's uncertainty and "
+         "was "
+         "replaced by the gate's confirmed motion or the odometry; bridg: those where vision found no "
+         "pose.\n";
 }
 
 hal::Status write_csv(const std::string& path, const std::vector<CellResult>& cells) {

@@ -154,6 +154,8 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         const bool slipping = state.slip > 0.05 || state.spin_mps > 0.05;
         if (slipping) ++mode->result.slip_frames;
         if (report.prior_distrusted) ++mode->result.distrusted_frames;
+        if (report.filter_overruled) ++mode->result.overruled_frames;
+        if (report.filter_overruled && report.inliers == 0) ++mode->result.bridged_frames;
         if (slipping && report.prior_distrusted) ++mode->result.slip_frames_flagged;
         const bool stuck = state.speed_mps < 0.05 && state.spin_mps > 0.05;
         if (stuck) ++mode->result.stuck_frames;

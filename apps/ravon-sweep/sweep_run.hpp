@@ -24,6 +24,9 @@ struct ModeResult {
   double end_drift_percent = 0;
   double ate_m = 0;
   int failures = 0;  // frames where the VO step failed (odometry bridged them in filter-on mode)
+  // Filter on: steps whose vision pose the gate replaced (it left the trusted prior's uncertainty), and
+  // among them those where vision found no pose at all, carried by the gate's motion or the odometry.
+  int overruled_frames = 0, bridged_frames = 0;
   // Wrong-flow classification against the simulator (filter on: the gate; filter off: RANSAC's outliers).
   long scored_tracks = 0, truly_wrong = 0, wrong_rejected = 0, rejected = 0, rejected_truly_bad = 0;
   double recall() const {

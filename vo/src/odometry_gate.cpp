@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vo/flow_prediction.hpp"
 #include "vo/rigid_solver.hpp"
@@ -88,32 +89,50 @@ Eigen::Isometry3d OdometryGate::best_compatible_hypothesis(std::span<const Corre
     if (verdicts[k] == TrackClass::kConsistent) candidates_.push_back(static_cast<std::uint32_t>(k));
   }
   const double threshold2 = params_.hypothesis_inlier_px * params_.hypothesis_inlier_px;
-  const auto support = [&](const Eigen::Isometry3d& motion) {
-    int count = 0;
-    for (const std::uint32_t k : candidates_) {
-      if (reprojection_error2(geometry, correspondences[k], motion, 0, 4 * threshold2) <= threshold2) ++count;
-    }
-    return count;
+  const auto fits = [&](std::uint32_t k, const Eigen::Isometry3d& motion) {
+    return reprojection_error2(geometry, correspondences[k], motion, 0, 4 * threshold2) <= threshold2;
   };
+  // The coarse gate can hold the static world and disturbers that move slowly enough to fit the odometry's
+  // slack, each a rigid motion of its own. Peel them off one by one, each the best supported compatible
+  // motion among the tracks left, and take as the ego motion the one most probable under the prior:
+  // log(support) - m2 / 2 (a mixture whose weights are the supports, the prior's density on the motion).
   Eigen::Isometry3d best = prior.camera_delta;
-  int best_support = support(best);
-  if (candidates_.size() < 3) return best;
-  std::uniform_int_distribution<std::size_t> pick(0, candidates_.size() - 1);
-  for (int h = 0; h < params_.hypotheses; ++h) {
-    std::array<Eigen::Vector3d, 3> from, to;
-    for (int j = 0; j < 3; ++j) {
-      const Correspondence& c = correspondences[candidates_[pick(rng_)]];
-      from[static_cast<std::size_t>(j)] = c.previous_point;
-      to[static_cast<std::size_t>(j)] = c.current_point;
+  double best_score = -std::numeric_limits<double>::infinity();
+  flags_.assign(correspondences.size(), 0);
+  for (int cluster = 0; cluster < params_.max_clusters; ++cluster) {
+    if (candidates_.size() < static_cast<std::size_t>(std::max(3, params_.min_refine_tracks))) break;
+    std::uniform_int_distribution<std::size_t> pick(0, candidates_.size() - 1);
+    Eigen::Isometry3d top = prior.camera_delta;
+    int top_support = 0;
+    for (int h = 0; h < params_.hypotheses; ++h) {
+      std::array<Eigen::Vector3d, 3> from, to;
+      for (int j = 0; j < 3; ++j) {
+        const Correspondence& c = correspondences[candidates_[pick(rng_)]];
+        from[static_cast<std::size_t>(j)] = c.previous_point;
+        to[static_cast<std::size_t>(j)] = c.current_point;
+      }
+      Eigen::Isometry3d motion;
+      if (!solve_rigid(from, to, {}, motion)) continue;
+      if (mahalanobis2(motion, prior) > params_.max_refine_mahalanobis2) continue;
+      int n = 0;
+      for (const std::uint32_t k : candidates_) n += fits(k, motion) ? 1 : 0;
+      if (n > top_support) {
+        top_support = n;
+        top = motion;
+      }
     }
-    Eigen::Isometry3d motion;
-    if (!solve_rigid(from, to, {}, motion)) continue;
-    if (mahalanobis2(motion, prior) > params_.max_refine_mahalanobis2) continue;
-    const int n = support(motion);
-    if (n > best_support) {
-      best_support = n;
+    if (top_support < params_.min_refine_tracks) break;
+    std::fill(flags_.begin(), flags_.end(), 0);
+    for (const std::uint32_t k : candidates_) flags_[k] = fits(k, top) ? 1 : 0;
+    // A 3-point motion carries its sample's noise; judge the cluster by the motion its support gives.
+    const RefineResult refined = refiner_.refine(correspondences, flags_, top, 0, false);
+    const Eigen::Isometry3d motion = refined.ok && refined.motion.matrix().allFinite() ? refined.motion : top;
+    const double score = std::log(static_cast<double>(top_support)) - 0.5 * mahalanobis2(motion, prior);
+    if (score > best_score) {
+      best_score = score;
       best = motion;
     }
+    std::erase_if(candidates_, [&](std::uint32_t k) { return flags_[k] != 0; });
   }
   return best;
 }
@@ -152,6 +171,8 @@ int OdometryGate::spread_cells(std::span<const Correspondence> correspondences,
 void OdometryGate::classify(std::span<const Correspondence> correspondences, const MotionPrior& prior,
                             const StereoGeometry& geometry, std::span<TrackClass> verdicts) {
   outcome_ = {};
+  prior_ = prior;
+  ego_motion_ = prior.camera_delta;
   outcome_.tracks = static_cast<int>(correspondences.size());
   outcome_.consistent = gate(correspondences, prior.camera_delta, prior.covariance, geometry, verdicts);
   const Eigen::Matrix<double, 6, 6> exact = Eigen::Matrix<double, 6, 6>::Zero();
@@ -176,6 +197,7 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
     }
     if (ok && mahalanobis2(motion, prior) <= params_.max_refine_mahalanobis2) {
       outcome_.refined = true;
+      ego_motion_ = motion;
       outcome_.consistent = consistent;
       outcome_.wrong = outcome_.tracks - outcome_.consistent;
       return;
@@ -199,6 +221,7 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
       if (large && mahalanobis2(consensus.motion, prior) <= params_.max_refine_mahalanobis2) {
         // The odometry confirms the vision consensus: gate tightly around it.
         outcome_.refined = true;
+        ego_motion_ = consensus.motion;
         outcome_.consistent = gate(correspondences, consensus.motion, exact, geometry, verdicts);
       } else if (large && consensus_outweighs_prior(correspondences, prior, geometry)) {
         outcome_.prior_trusted = false;
@@ -210,6 +233,14 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
     }
   }
   outcome_.wrong = outcome_.tracks - outcome_.consistent;
+}
+
+std::optional<Eigen::Isometry3d> OdometryGate::overrule(const Eigen::Isometry3d* estimated) const {
+  if (!outcome_.prior_trusted) return std::nullopt;
+  if (estimated != nullptr && mahalanobis2(*estimated, prior_) <= params_.max_refine_mahalanobis2) {
+    return std::nullopt;
+  }
+  return ego_motion_;
 }
 
 }  // namespace ravon::vo

@@ -101,6 +101,7 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
   report_.failure = FailureReason::kNone;
   report_.gain_correction = 1.0;
   report_.prior_distrusted = false;
+  report_.filter_overruled = false;
   report_.features = report_.tracked = report_.stereo_matched = report_.inliers = report_.hypotheses_scored =
       0;
   report_.reprojection_rms_px = 0;
@@ -182,7 +183,14 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
   build_correspondences(prior);
 
   Eigen::Isometry3d key_to_current;
-  const bool estimated = estimate(key_to_current);
+  bool estimated = estimate(key_to_current);
+  if (filter_ != nullptr && prior != nullptr) {
+    if (const auto motion = filter_->overrule(estimated ? &key_to_current : nullptr)) {
+      key_to_current = *motion;
+      estimated = true;
+      report_.filter_overruled = true;
+    }
+  }
   mark = Clock::now();
   if (!estimated) {
     has_velocity_ = false;

@@ -48,6 +48,7 @@ struct GateParams {
   int hypotheses = 200;
   double hypothesis_inlier_px = 2.0;
   std::uint64_t seed = 7;
+  int max_clusters = 4;  // rigid motions peeled off the coarse gate's tracks (the world and disturbers)
   double max_refine_mahalanobis2 = 22.5;  // chi^2(6) at 0.999: the refined motion must fit the prior
   // Distrust of the odometry
   double distrust_max_consistent_fraction = 0.4;
@@ -76,6 +77,11 @@ class OdometryGate : public TrackFilter {
   void classify(std::span<const Correspondence> correspondences, const MotionPrior& prior,
                 const StereoGeometry& geometry, std::span<TrackClass> verdicts) override;
   bool prior_trusted() const override { return outcome_.prior_trusted; }
+  // With a trusted prior, the pose estimated on the consistent tracks must lie within the prior's
+  // uncertainty (max_refine_mahalanobis2). One outside it rests on disturbers that slipped through, or on
+  // too few tracks to fix the motion; so does none at all. Then the motion that pass 2 confirmed, or else
+  // the odometry's own, carries the step.
+  std::optional<Eigen::Isometry3d> overrule(const Eigen::Isometry3d* estimated) const override;
   const GateOutcome& outcome() const { return outcome_; }
   const GateParams& params() const { return params_; }
 
@@ -99,6 +105,8 @@ class OdometryGate : public TrackFilter {
   PreemptiveRansac ransac_;
   PoseRefiner refiner_;
   GateOutcome outcome_;
+  MotionPrior prior_;             // of the last classify()
+  Eigen::Isometry3d ego_motion_;  // the motion pass 2 confirmed, else the prior's
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint32_t> candidates_;
   std::vector<TrackClass> scratch_;
