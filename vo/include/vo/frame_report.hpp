@@ -48,9 +48,9 @@ struct FrameReport {
   FailureReason failure = FailureReason::kNone;
   bool new_keyframe = false;
   bool prior_distrusted = false;  // the track filter judged the motion prior wrong: this step is vision-only
-  // The track filter replaced the vision estimate: it left the trusted prior's uncertainty, or there was none.
+  // The track filter replaced the vision estimate: outside the trusted prior's uncertainty, or none found.
   bool filter_overruled = false;
-  int features = 0;               // in the reference frame
+  int features = 0;  // in the reference frame
   int tracked = 0;
   int stereo_matched = 0;  // tracked and with a 3D point at both times
   int inliers = 0;
