@@ -41,6 +41,10 @@ void print_report(const ravon::record::RecorderReport& report, const ravon::reco
               static_cast<unsigned long long>(report.wheel_samples),
               static_cast<unsigned long long>(report.odometry_rows),
               static_cast<unsigned long long>(report.dsp_rejected));
+  if (report.pairs_refused > 0) {
+    std::printf("  pairs refused by the writer %llu, the last: %s\n",
+                static_cast<unsigned long long>(report.pairs_refused), report.last_refusal->message.c_str());
+  }
   std::printf("  camera errors %llu, CAN errors %llu\n",
               static_cast<unsigned long long>(capture.camera_errors),
               static_cast<unsigned long long>(capture.can_errors));

@@ -210,7 +210,10 @@ void Recorder::write_loop() {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       lock.lock();
       report_.write_seconds += seconds;
-      if (!status) {
+      if (!status && status.error().code != hal::ErrorCode::kIo) {
+        ++report_.pairs_refused;
+        report_.last_refusal = status.error();
+      } else if (!status) {
         if (!report_.failure) report_.failure = status.error();
       } else if (!stopped) {
         ++report_.pairs.written;

@@ -8,8 +8,8 @@
 // The writer thread writes each pair once it and every pair before it are encoded, every CAN frame, the
 // wheel samples a DspDecoder assembles from them and, with a wheel geometry, the integrated wheel odometry
 // (odometry0/data.csv). An offer that finds its queue full is refused and counted as dropped; nothing
-// waits and memory stays bounded (the slots' buffers are reused). The first write error stops the
-// recording: it is kept (naming the file), later offers are refused, what was written stays readable.
+// waits and memory stays bounded (the slots' buffers are reused). The first I/O error (a full disk) stops
+// the recording: it is kept (naming the file), later offers are refused, what was written stays readable.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -53,9 +53,13 @@ struct RecorderReport {
   std::uint64_t wheel_samples = 0;  // decoded from the CAN frames
   std::uint64_t odometry_rows = 0;
   std::uint64_t dsp_rejected = 0;  // DSP samples the decoder refused
-  double seconds = 0;              // from create() to finish()
-  double encode_seconds = 0;       // PNG encoding, summed over the encoder threads
-  double write_seconds = 0;        // the writer thread writing pairs (files and rows)
+  // Pairs the writer refused (a stamp not after the previous one, a wrong size); they count as dropped and
+  // the recording goes on. The last reason is kept.
+  std::uint64_t pairs_refused = 0;
+  std::optional<hal::Error> last_refusal;
+  double seconds = 0;         // from create() to finish()
+  double encode_seconds = 0;  // PNG encoding, summed over the encoder threads
+  double write_seconds = 0;   // the writer thread writing pairs (files and rows)
   std::optional<hal::Error> failure;
 };
 

@@ -1,0 +1,48 @@
+#pragma once
+// An SLCAN adapter emulated on a pty, for the bench without kernel CAN: a program that opens the pty's
+// slave side (drivers::can::SlcanBus, e.g. the rig's can.device) sees an adapter that accepts its
+// commands and receives the frames given to send(), with millisecond stamps once it asked for them (Z1).
+// The slave's path may be linked at a fixed name (the bench rig's /tmp/ravon-bench-slcan).
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "drivers/can/file_descriptor.hpp"
+#include "hal/can.hpp"
+#include "hal/result.hpp"
+
+namespace ravon::replay {
+
+class SlcanPtyAdapter {
+ public:
+  // `link`: a symbolic link to the slave created (replacing an earlier link) and removed again at the end.
+  static hal::Result<std::unique_ptr<SlcanPtyAdapter>> create(std::optional<std::filesystem::path> link);
+  ~SlcanPtyAdapter();
+  SlcanPtyAdapter(const SlcanPtyAdapter&) = delete;
+  SlcanPtyAdapter& operator=(const SlcanPtyAdapter&) = delete;
+
+  const std::string& slave_path() const { return slave_path_; }
+  bool channel_open() const { return open_; }  // the host sent 'O' and no 'C' since
+  // Writes the frame as a received-frame line; kInvalidData when SLCAN cannot carry it.
+  hal::Status send(const hal::CanFrame& frame);
+
+ private:
+  SlcanPtyAdapter() = default;
+  void serve();
+
+  drivers::can::FileDescriptor master_;
+  drivers::can::FileDescriptor slave_;  // held open so the master never sees a hang-up between clients
+  std::string slave_path_;
+  std::optional<std::filesystem::path> link_;
+  std::mutex write_mutex_;
+  std::atomic<bool> open_{false};
+  std::atomic<bool> timestamps_{false};
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+};
+
+}  // namespace ravon::replay
