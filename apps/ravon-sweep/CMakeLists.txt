@@ -4,7 +4,7 @@ add_library(ravon_sweep_core STATIC sim_odometry.cpp sweep_run.cpp sweep_output.
 ravon_target_defaults(ravon_sweep_core)
 target_include_directories(ravon_sweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ravon_sweep_core PUBLIC ravon::vo ravon::mocks_sim ravon::mocks_can ravon::can ravon::timesync
-  ravon_trajectory_tools opencv_imgcodecs opencv_imgproc)
+  ravon::odometry_input ravon_trajectory_tools opencv_imgcodecs opencv_imgproc)
 
 add_executable(ravon-sweep main.cpp)
 ravon_target_defaults(ravon-sweep)

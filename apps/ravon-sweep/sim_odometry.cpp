@@ -1,9 +1,8 @@
 #include "sim_odometry.hpp"
 
-#include <cmath>
-
 #include "drivers/can/wheel_odometry.hpp"
 #include "mocks/can/sim_wheel_geometry.hpp"
+#include "odometry_input/prior_builder.hpp"
 
 namespace ravon::sweep {
 namespace {
@@ -39,24 +38,7 @@ hal::Result<vo::OdometryDelta> SimOdometry::delta(std::int64_t from_ns, std::int
                                        std::string("odometry lookup: ") + timesync::to_string(l->status)});
     }
   }
-  const hal::Pose2& p = a.sample.pose;
-  const hal::Pose2& q = b.sample.pose;
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
-  vo::OdometryDelta d;
-  d.forward_m = c * (q.x - p.x) + s * (q.y - p.y);
-  d.left_m = -s * (q.x - p.x) + c * (q.y - p.y);
-  d.yaw_rad = std::remainder(q.yaw - p.yaw, 2 * 3.14159265358979323846);
-  // The kinematics' own noise model for this step (drivers/can OdometryNoise): the difference of the
-  // accumulated covariances would also carry the growth of the absolute position's uncertainty.
-  const drivers::can::OdometryNoise noise;
-  const double distance = std::abs(b.sample.distance_m - a.sample.distance_m);
-  d.covariance =
-      Eigen::Vector3d(noise.forward_variance_per_m * distance, noise.lateral_variance_per_m * distance,
-                      noise.yaw_variance_per_m * distance + noise.yaw_variance_per_rad * std::abs(d.yaw_rad))
-          .asDiagonal();
-  d.interval_s = static_cast<double>(to_ns - from_ns) * 1e-9;
-  d.age_s = static_cast<double>(b.nearest_sample_ns) * 1e-9;
-  return d;
+  return odometry_input::odometry_delta(a, b, to_ns - from_ns);
 }
 
 }  // namespace ravon::sweep

@@ -63,7 +63,9 @@ hal::Result<std::unique_ptr<OdometryFeed>> OdometryFeed::subscribe(
   feed->find_stamp_jumps_ = false;
   OdometryFeed* f = feed.get();
   drivers::dds::OdometryHandlers handlers{
-      [f](const hal::OdometrySample& sample, const drivers::dds::OdometryReception&) { f->write(sample); },
+      [f](const hal::OdometrySample& sample, const drivers::dds::OdometryReception& reception) {
+        f->write(sample, reception.written);
+      },
       [f](const drivers::dds::StreamGap& gap) { f->on_dds_gap(gap); },
       [f](const hal::Error& error) {
         std::scoped_lock lock(f->mutex_);
@@ -93,7 +95,7 @@ void OdometryFeed::run_source() {
     auto sample = source_->next(kPollTimeout);
     if (sample) {
       disconnected = false;
-      write(*sample);
+      write(*sample, std::nullopt);
       continue;
     }
     const hal::Error& error = sample.error();
@@ -156,7 +158,7 @@ void OdometryFeed::on_dds_gap(const drivers::dds::StreamGap& gap) {
   add_gap({gap.last_before, gap.first_after, gap.detected_at, std::nullopt, to_string(gap.cause)});
 }
 
-void OdometryFeed::write(const hal::OdometrySample& sample) {
+void OdometryFeed::write(const hal::OdometrySample& sample, std::optional<hal::SystemTime> written) {
   const hal::HostTime now = host_now();
   if (!sample.stamps.system) {
     std::scoped_lock lock(mutex_);
@@ -169,6 +171,7 @@ void OdometryFeed::write(const hal::OdometrySample& sample) {
     if (statistics_.rejected++ == 0) spdlog::warn("odometry history: {}", pushed.error().message);
     return;
   }
+  const hal::HostTime in_history = config_.observer ? host_now() : now;
   {
     std::scoped_lock lock(mutex_);
     const bool open = !gaps_.empty() && !gaps_.back().first_after;
@@ -184,6 +187,7 @@ void OdometryFeed::write(const hal::OdometrySample& sample) {
     last_arrival_ = now;
   }
   pushed_.notify_all();
+  if (config_.observer) config_.observer({sample, in_history, written});
 }
 
 FeedStatistics OdometryFeed::statistics() const {

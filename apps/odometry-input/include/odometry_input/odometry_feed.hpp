@@ -14,6 +14,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -28,12 +29,21 @@
 
 namespace ravon::odometry_input {
 
+// One sample as it went into the history, for an observer (latency figures, a status line).
+struct WrittenSample {
+  const hal::OdometrySample& sample;
+  hal::HostTime in_history;                // when the push returned
+  std::optional<hal::SystemTime> written;  // DDS only: when the publisher wrote it (its source timestamp)
+};
+
 struct FeedConfig {
   timesync::OdometryHistoryConfig history;
   // health(): silent once no sample arrived for this long (host time).
   std::int64_t silent_after_ns = 500'000'000;
   // health(): a gap stays flagged this long after the stream resumed.
   std::int64_t gap_flag_hold_ns = 2'000'000'000;
+  // Called on the writer thread after each sample went into the history; must not block.
+  std::function<void(const WrittenSample&)> observer;
 };
 
 struct FeedStatistics {
@@ -100,7 +110,7 @@ class OdometryFeed {
   OdometryFeed(std::unique_ptr<timesync::OdometryHistory> history, const FeedConfig& config);
   void run_source();
   // Writer thread only.
-  void write(const hal::OdometrySample& sample);
+  void write(const hal::OdometrySample& sample, std::optional<hal::SystemTime> written);
   void on_dds_gap(const drivers::dds::StreamGap& gap);
   void add_gap(FeedGap gap);  // with mutex_ held
   void finish();
