@@ -104,6 +104,7 @@ class Run {
 
   void drive() {
     std::uint64_t index = 0;
+    bool streaming = false;
     std::int64_t last_ns = steady_ns();
     const std::int64_t gap_ns = std::chrono::nanoseconds(options_.receive_timeout).count();
     while (!pipeline::stop_requested() && (options_.max_frames == 0 || index < options_.max_frames)) {
@@ -123,13 +124,15 @@ class Run {
         } else {
           ++summary_.source_errors;
         }
-        // A camera gap: one placeholder per receive timeout, however fast the driver reports it.
-        if (now - last_ns < gap_ns) {
+        // A camera gap (once the stream has begun): one placeholder per receive timeout, however fast the
+        // driver reports it.
+        if (!streaming || now - last_ns < gap_ns) {
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
           continue;
         }
       } else {
         item.frame = std::move(*frame);
+        streaming = true;
       }
       last_ns = now;
       item.index = index++;

@@ -1,0 +1,225 @@
+// ravon-vo's fault rows of issue 5 on a scripted live rig, in real time:
+//  (a) both cameras gone for 10 s: the pose goes on with the odometry, those poses are flagged camera_lost,
+//      and the VO starts again when the cameras are back;
+//  (b) the odometry silent for 2 s: the frames go vision-only, flagged with the reason;
+//  (c) the system clock steps by +-1 s: the camera clock mapper re-anchors, the frame across the step gets
+//      no odometry delta, and the pose does not jump.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "pipeline/stop_signal.hpp"
+#include "pipeline_run.hpp"
+#include "ravon_vo_scripted_rig.hpp"
+#include "vo/stereo_odometry.hpp"
+
+namespace ravon::apps {
+namespace {
+
+using namespace std::chrono_literals;
+constexpr std::int64_t kSecond = 1'000'000'000;
+
+class Collect final : public PoseSink {
+ public:
+  void on_pose(const PoseRecord& record) override { records.push_back(record); }
+  std::vector<PoseRecord> records;
+};
+
+struct LiveRun {
+  std::vector<PoseRecord> records;
+  RunSummary summary;
+  std::vector<std::int64_t> true_ns;     // by pair sequence
+  std::vector<Eigen::Isometry3d> truth;  // by pair sequence, world_from_vehicle
+  std::int64_t true_of(const PoseRecord& r) const { return true_ns[r.report.sequence]; }
+  // The truth of a frame relative to the first frame's.
+  Eigen::Isometry3d relative_truth(const PoseRecord& r) const {
+    return truth.front().inverse() * truth[r.report.sequence];
+  }
+};
+
+LiveRun run_live(const testing::Faults& faults) {
+  pipeline::clear_stop_request();
+  mocks::sim::SimConfig config;
+  config.rig.width = 320;
+  config.rig.height = 240;
+  config.rig.fx = config.rig.fy = 250;
+  config.rig.cx = 159.5;
+  config.rig.cy = 119.5;
+  auto world = mocks::sim::SimWorld::create(config);
+  EXPECT_TRUE(world) << world.error().message;
+  timesync::ClockStepSignal step_signal;
+  testing::Timeline timeline(faults, &step_signal);
+  auto camera = std::make_unique<testing::ScriptedCamera>(**world, timeline);
+  const testing::ScriptedCamera& scripted = *camera;
+  const hal::StereoCalibration calibration = (*world)->calibration();
+  auto probe = vo::StereoOdometry::create(calibration);
+  EXPECT_TRUE(probe);
+  timeline.begin();
+  auto feed = odometry_input::OdometryFeed::start(
+      std::make_unique<testing::ScriptedOdometry>(**world, timeline), odometry_input::FeedConfig{});
+  EXPECT_TRUE(feed) << feed.error().message;
+  const odometry_input::PriorBuilder priors(feed->get(), probe->vehicle_from_camera());
+  auto source = open_camera(std::move(camera), calibration, "scripted rig", 200ms);
+  RunOptions options;
+  options.camera_clock.transport_latency_ns = testing::ScriptedCamera::kLatencyNs;
+  options.step_signal = &step_signal;
+  options.receive_timeout = 200ms;
+  Collect sink;
+  auto summary = run_pipeline(*source, &priors, feed->get(), options, sink);
+  (*feed)->stop();
+  EXPECT_TRUE(summary) << summary.error().message;
+  LiveRun run;
+  run.records = std::move(sink.records);
+  if (summary) run.summary = *summary;
+  run.true_ns = scripted.delivered_true_ns();
+  run.truth = scripted.delivered_truth();
+  return run;
+}
+
+// The largest move of the estimate between two consecutive poses, and of the truth between two frames.
+void expect_no_jump(const LiveRun& run) {
+  double largest_truth = 0, largest_estimate = 0;
+  const PoseRecord* previous = nullptr;
+  for (const PoseRecord& r : run.records) {
+    if (r.camera_lost) return;  // the odometry-only part is checked on its own
+    if (previous != nullptr) {
+      largest_estimate = std::max(
+          largest_estimate, (r.vehicle_pose.translation() - previous->vehicle_pose.translation()).norm());
+      largest_truth = std::max(
+          largest_truth,
+          (run.relative_truth(r).translation() - run.relative_truth(*previous).translation()).norm());
+    }
+    previous = &r;
+  }
+  EXPECT_LT(largest_estimate, 1.5 * largest_truth + 0.05) << "the pose jumped";
+}
+
+void expect_follows_truth(const LiveRun& run, double share) {
+  const PoseRecord& last = run.records.back();
+  ASSERT_FALSE(last.camera_lost);
+  const Eigen::Vector3d truth = run.relative_truth(last).translation();
+  EXPECT_LT((last.vehicle_pose.translation() - truth).norm(), share * truth.norm() + 0.05)
+      << "estimate " << last.vehicle_pose.translation().transpose() << ", truth " << truth.transpose();
+}
+
+TEST(RavonVoFaults, BothCamerasGoneForTenSecondsTheOdometryCarriesThePoseAndTheVoResumes) {
+  testing::Faults faults;
+  faults.camera_gap_from_ns = 2 * kSecond;
+  faults.camera_gap_to_ns = 12 * kSecond;
+  faults.end_ns = 15 * kSecond;
+  const LiveRun run = run_live(faults);
+  ASSERT_GT(run.records.size(), 60u);
+  std::size_t lost = 0, lost_with_odometry = 0, after = 0, after_ok = 0;
+  const PoseRecord* before_gap = nullptr;
+  const PoseRecord* first_after = nullptr;
+  for (const PoseRecord& r : run.records) {
+    if (r.camera_lost) {
+      ++lost;
+      if (!r.odometry.vision_only()) ++lost_with_odometry;
+      continue;
+    }
+    if (lost == 0) before_gap = &r;
+    if (lost > 0 && first_after == nullptr) {
+      first_after = &r;
+      EXPECT_TRUE(r.vo_restarted);
+      continue;
+    }
+    if (first_after != nullptr) {
+      ++after;
+      if (r.vo_ok) ++after_ok;
+    }
+  }
+  // One placeholder per 200 ms receive timeout over the 10 s gap.
+  EXPECT_GE(lost, 40u);
+  EXPECT_LE(lost, 52u);
+  EXPECT_EQ(run.summary.camera_lost, lost);
+  EXPECT_GE(lost_with_odometry, lost * 9 / 10) << "the odometry keeps the pose going";
+  ASSERT_NE(before_gap, nullptr);
+  ASSERT_NE(first_after, nullptr);
+  EXPECT_LT(run.true_of(*before_gap), faults.camera_gap_from_ns);
+  EXPECT_GE(run.true_of(*first_after), faults.camera_gap_to_ns);
+  // Across the gap the pose moved as the vehicle did.
+  const Eigen::Vector3d moved =
+      first_after->vehicle_pose.translation() - before_gap->vehicle_pose.translation();
+  const Eigen::Vector3d truly =
+      run.relative_truth(*first_after).translation() - run.relative_truth(*before_gap).translation();
+  EXPECT_GT(truly.norm(), 2.0);
+  EXPECT_LT((moved - truly).norm(), 0.05 * truly.norm() + 0.1);
+  EXPECT_GE(after_ok, after * 9 / 10) << "the VO resumed";
+  expect_follows_truth(run, 0.05);
+}
+
+TEST(RavonVoFaults, OdometrySilentForTwoSecondsTheFramesGoVisionOnlyFlagged) {
+  testing::Faults faults;
+  faults.odometry_gap_from_ns = 3 * kSecond;
+  faults.odometry_gap_to_ns = 5 * kSecond;
+  faults.end_ns = 8 * kSecond;
+  const LiveRun run = run_live(faults);
+  ASSERT_GT(run.records.size(), 50u);
+  std::size_t inside = 0, inside_flagged = 0, outside = 0, outside_with_prior = 0, vo_failures = 0;
+  for (std::size_t i = 1; i < run.records.size(); ++i) {
+    const PoseRecord& r = run.records[i];
+    ASSERT_FALSE(r.camera_lost);
+    if (!r.vo_ok) ++vo_failures;
+    const std::int64_t t = run.true_of(r);
+    if (t >= faults.odometry_gap_from_ns + 50'000'000 && t < faults.odometry_gap_to_ns) {
+      ++inside;
+      if (r.odometry.vision_only()) ++inside_flagged;
+    } else if (t < faults.odometry_gap_from_ns - 100'000'000 || t > faults.odometry_gap_to_ns + 300'000'000) {
+      ++outside;
+      if (!r.odometry.vision_only()) ++outside_with_prior;
+    }
+  }
+  EXPECT_GE(inside, 15u);
+  EXPECT_EQ(inside_flagged, inside) << "every frame of the silence is vision-only and says so";
+  EXPECT_GE(outside_with_prior, outside * 9 / 10) << "the prior is back after the silence";
+  EXPECT_GE(run.summary.vision_only, inside);
+  EXPECT_EQ(vo_failures, 0u);
+  expect_no_jump(run);
+  expect_follows_truth(run, 0.03);
+}
+
+class ClockStep : public ::testing::TestWithParam<std::int64_t> {};
+
+TEST_P(ClockStep, IsDetectedReanchoredAndThePoseDoesNotJump) {
+  testing::Faults faults;
+  faults.clock_step_at_ns = 3 * kSecond + 50'000'000;  // between two frames
+  faults.clock_step_ns = GetParam();
+  faults.end_ns = 7 * kSecond;
+  const LiveRun run = run_live(faults);
+  ASSERT_GT(run.records.size(), 40u);
+  const auto step =
+      std::find_if(run.records.begin(), run.records.end(), [](const PoseRecord& r) { return r.clock_step; });
+  ASSERT_NE(step, run.records.end()) << "the camera clock mapper did not re-anchor";
+  EXPECT_GE(run.true_of(*step), faults.clock_step_at_ns);
+  EXPECT_LT(run.true_of(*step), faults.clock_step_at_ns + 300'000'000) << "re-anchored late";
+  EXPECT_TRUE(step->odometry.vision_only()) << "no odometry delta across the step";
+  EXPECT_GT(step->clock_epoch, run.records.front().clock_epoch);
+  // The mapped times follow the stepped clock from the step on.
+  const auto before = step - 1;
+  const double mapped_gap_s = static_cast<double>(step->t_ns - before->t_ns) * 1e-9;
+  const double true_gap_s = static_cast<double>(run.true_of(*step) - run.true_of(*before)) * 1e-9;
+  EXPECT_NEAR(mapped_gap_s - true_gap_s, static_cast<double>(GetParam()) * 1e-9, 0.02);
+  EXPECT_EQ(run.summary.clock_steps, 1u);
+  std::size_t late = 0, late_with_prior = 0;
+  for (const PoseRecord& r : run.records) {
+    EXPECT_TRUE(r.vo_ok || &r == &run.records.front());
+    if (run.true_of(r) > faults.clock_step_at_ns + 2 * kSecond) {
+      ++late;
+      if (!r.odometry.vision_only()) ++late_with_prior;
+    }
+  }
+  std::printf("clock step %+lld ms: %zu of %zu frames from 2 s after it have an odometry prior\n",
+              static_cast<long long>(GetParam() / 1'000'000), late_with_prior, late);
+  if (GetParam() > 0) {
+    EXPECT_GE(late_with_prior, late * 9 / 10) << "the prior is back after the step";
+  }
+  expect_no_jump(run);
+  expect_follows_truth(run, 0.03);
+}
+
+INSTANTIATE_TEST_SUITE_P(PlusMinusOneSecond, ClockStep, ::testing::Values(kSecond, -kSecond));
+
+}  // namespace
+}  // namespace ravon::apps
