@@ -1,0 +1,155 @@
+#!/usr/bin/env bash
+# A bounded soak of the full bench (on demand, not in CI): ravon-fake-stereo serving the simulated world
+# as two GigE Vision cameras on loopback, the simulated encoder DSP, and ravon-vo in live mode on the
+# bench rig. Samples ravon-vo's resident memory (VmRSS) at the start and every 30 s, then prints RSS at
+# start and end, the frames processed, the drops and the latency p99 from ravon-vo's summary.
+#
+#   sudo scripts/soak.sh --minutes 10 --build build/default
+#
+# The DSP: --dsp slcan uses the rig's SLCAN adapter as it is (bench.yaml: a pty at can.device that an
+# emulator, given with --dsp-command, must serve); --dsp mock (the default) plays the DSP frames of a
+# ravon-sim recording of the same world through the mock bus, by a copy of the rig file whose can
+# section says so.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+root=$(pwd)
+
+minutes=10
+build=build/default
+rig=apps/rig/examples/bench.yaml
+dsp=mock
+dsp_command=""
+sample_s=30
+usage() {
+  cat <<EOF
+usage: $0 [--minutes N] [--build DIR] [--rig FILE] [--dsp mock|slcan] [--dsp-command CMD]
+  --minutes N      soak length (default $minutes)
+  --build DIR      build folder holding the programs (default $build)
+  --rig FILE       rig file for ravon-vo --config (default $rig)
+  --dsp mock       DSP frames of a ravon-sim recording on the mock bus (default)
+  --dsp slcan      the rig's SLCAN adapter; --dsp-command CMD starts the DSP emulator serving it
+EOF
+}
+while (($#)); do
+  case "$1" in
+    --minutes) minutes="$2"; shift 2 ;;
+    --build) build="$2"; shift 2 ;;
+    --rig) rig="$2"; shift 2 ;;
+    --dsp) dsp="$2"; shift 2 ;;
+    --dsp-command) dsp_command="$2"; shift 2 ;;
+    -h | --help) usage; exit 0 ;;
+    *) echo "unknown argument: $1" >&2; usage >&2; exit 2 ;;
+  esac
+done
+[[ "$minutes" =~ ^[0-9]+$ && "$minutes" -gt 0 ]] || { echo "--minutes needs a whole number > 0" >&2; exit 2; }
+[[ "$dsp" == mock || "$dsp" == slcan ]] || { echo "--dsp is mock or slcan, not '$dsp'" >&2; exit 2; }
+
+vo="$build/apps/ravon-vo/ravon-vo"
+fake="$build/apps/ravon-fake-stereo/ravon-fake-stereo"
+sim="$build/apps/ravon-sim/ravon-sim"
+for program in "$vo" "$fake"; do
+  [[ -x "$program" ]] || { echo "$program is missing: build it first (cmake --build $build)" >&2; exit 1; }
+done
+if ! "$vo" --help 2>&1 | grep -q -- '--config'; then
+  echo "$vo has no --config (live mode) option: this soak needs ravon-vo's live mode" >&2
+  exit 1
+fi
+
+work=$(mktemp -d /tmp/ravon-soak.XXXXXX)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+echo "soak: $minutes min, logs in $work"
+
+# The cameras' addresses, from the rig file (cameras.left.id, cameras.right.id).
+addresses=($(awk '/^cameras:/{c=1} c && /^ *id:/{print $2} /^[a-z]/ && !/^cameras:/{c=0}' "$rig"))
+((${#addresses[@]} == 2)) || { echo "$rig: expected cameras.left.id and cameras.right.id addresses" >&2; exit 1; }
+for address in "${addresses[@]}"; do
+  if ! ip -4 addr show dev lo | grep -q "inet $address/"; then
+    ip addr add "$address/8" dev lo 2>/dev/null ||
+      { echo "cannot add $address to lo (needs root): ip addr add $address/8 dev lo" >&2; exit 1; }
+  fi
+done
+
+config="$rig"
+if [[ "$dsp" == mock ]]; then
+  [[ -x "$sim" ]] || { echo "$sim is missing: --dsp mock needs ravon-sim" >&2; exit 1; }
+  "$sim" --scenario track20 --output "$work/sim-recording" >"$work/sim.log" 2>&1 ||
+    { echo "ravon-sim failed:" >&2; cat "$work/sim.log" >&2; exit 1; }
+  # The rig file with its can section replaced by the mock replay, and relative paths made absolute
+  # (they resolve against the rig file's folder, which the copy leaves).
+  rig_dir=$(cd "$(dirname "$rig")" && pwd)
+  config="$work/rig.yaml"
+  awk -v dir="$rig_dir" -v replay="$work/sim-recording" '
+    /^can:/ { print "can:\n  backend: mock\n  replay: " replay; skip = 1; next }
+    skip && /^[^ #]/ { skip = 0 }
+    skip { next }
+    /^ *path: / && $2 !~ /^\// { sub(/path: /, "path: " dir "/") }
+    { print }' "$rig" >"$config"
+elif [[ -n "$dsp_command" ]]; then
+  bash -c "$dsp_command" >"$work/dsp.log" 2>&1 &
+  pids+=($!)
+  sleep 2
+fi
+
+"$fake" --source sim --left-address "${addresses[0]}" --right-address "${addresses[1]}" \
+  </dev/null >"$work/fake-stereo.log" 2>&1 &
+pids+=($!)
+for ((i = 0; i < 600; ++i)); do
+  grep -q '^ready' "$work/fake-stereo.log" && break
+  kill -0 "${pids[-1]}" 2>/dev/null || { echo "ravon-fake-stereo ended:" >&2; cat "$work/fake-stereo.log" >&2; exit 1; }
+  sleep 1
+done
+grep -q '^ready' "$work/fake-stereo.log" || { echo "ravon-fake-stereo not ready after 600 s" >&2; exit 1; }
+
+"$vo" --config "$config" --no-window --output "$work/vo-out" >"$work/vo.log" 2>&1 &
+vo_pid=$!
+pids+=($vo_pid)
+rss_kb() { awk '/^VmRSS:/{print $2}' "/proc/$vo_pid/status" 2>/dev/null; }
+sleep 5  # past the start-up (calibration, first frames), so that the first sample is the running size
+kill -0 "$vo_pid" 2>/dev/null || { echo "ravon-vo ended at start:" >&2; cat "$work/vo.log" >&2; exit 1; }
+rss_start=$(rss_kb)
+echo "t=0 s  VmRSS ${rss_start} kB" | tee "$work/rss.txt"
+end=$((SECONDS + minutes * 60))
+next=$((SECONDS + sample_s))
+elapsed=0
+while ((SECONDS < end)); do
+  sleep 1
+  kill -0 "$vo_pid" 2>/dev/null || { echo "ravon-vo ended early, see $work/vo.log" >&2; tail -20 "$work/vo.log" >&2; exit 1; }
+  if ((SECONDS >= next)); then
+    elapsed=$((elapsed + sample_s))
+    rss=$(rss_kb)
+    ((elapsed == sample_s)) && rss_warm=$rss
+    echo "t=${elapsed} s  VmRSS ${rss} kB" | tee -a "$work/rss.txt"
+    next=$((next + sample_s))
+  fi
+done
+rss_end=$(rss_kb)
+kill -INT "$vo_pid"
+for ((i = 0; i < 30; ++i)); do kill -0 "$vo_pid" 2>/dev/null || break; sleep 1; done
+set +e
+wait "$vo_pid"
+vo_rc=$?
+set -e
+
+echo "=== ravon-vo summary (exit $vo_rc)"
+# The summary is the tail of stdout after the per-frame status lines: from "frames N, vo failures ...".
+summary=$(sed -n '/^frames [0-9]*, vo failures/,$p' "$work/vo.log")
+[[ -n "$summary" ]] || { echo "no summary in $work/vo.log:" >&2; tail -20 "$work/vo.log" >&2; exit 1; }
+echo "$summary"
+frames=$(sed -n -E 's/^frames ([0-9]+), vo failures.*/\1/p' <<<"$summary")
+drops=$(sed -n -E 's/^queue .* dropped ([0-9]+),.*/\1/p' <<<"$summary" | awk '{n += $1} END {print n + 0}')
+p99_exposure=$(sed -n -E 's/^latency exposure -> pose: .*p99 ([0-9.]+) ms.*/\1/p' <<<"$summary")
+p99_receive=$(sed -n -E 's/^latency receive -> pose: .*p99 ([0-9.]+) ms.*/\1/p' <<<"$summary")
+echo "=== soak figures ($minutes min, $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg))"
+echo "RSS start ${rss_start} kB, end ${rss_end} kB, growth $((rss_end - rss_start)) kB"
+# The first 30 s fill the queues, OpenCV's buffers and the pyramids: growth after that is what a leak shows.
+[[ -n "${rss_warm:-}" ]] && echo "RSS at ${sample_s} s ${rss_warm} kB, growth from there to the end $((rss_end - rss_warm)) kB"
+echo "frames processed: ${frames:-?}"
+echo "drops (pipeline queues): $drops"
+echo "latency p99: exposure -> pose ${p99_exposure:-?} ms, receive -> pose ${p99_receive:-?} ms"
+echo "RSS samples: $work/rss.txt; logs: $work/"
+exit "$vo_rc"
