@@ -9,3 +9,9 @@ ravon_add_test(record_replay_tests SOURCES fake_bench_record_replay_test.cpp ../
   LABELS threaded slow)
 target_compile_definitions(record_replay_tests PRIVATE RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
 add_dependencies(record_replay_tests ravon-fake-stereo)
+
+ravon_add_test(record_cli_tests SOURCES record_replay_cli_test.cpp
+  LINKS ravon::can ravon::mocks_can ravon::mocks_recording opencv_imgcodecs LABELS threaded)
+target_compile_definitions(record_cli_tests PRIVATE RAVON_RECORD="$<TARGET_FILE:ravon-record>"
+  RAVON_REPLAY="$<TARGET_FILE:ravon-replay>")
+add_dependencies(record_cli_tests ravon-record ravon-replay)

@@ -184,6 +184,12 @@ int run_bench(const fs::path& recording, const BenchOptions& options) {
       return 2;
     }
   }
+  if (pty) {
+    // An adapter forwards the bus only once its host opened the channel ('O'): so does the emulation.
+    std::printf("waiting for the host to open the SLCAN channel on %s\n", options.slcan_pty.c_str());
+    std::fflush(stdout);
+    while (!g_stop && !pty->channel_open()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   std::optional<replay::CanPlayer> player;
   if (sink && !frames.empty()) {
     player.emplace(frames, 1.0, sink);
@@ -198,6 +204,7 @@ int run_bench(const fs::path& recording, const BenchOptions& options) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (player) player->stop();
+  if (pty) pty->drain(std::chrono::seconds(2));
   if (fake_stereo > 0) {
     ::kill(fake_stereo, SIGTERM);
     ::waitpid(fake_stereo, nullptr, 0);

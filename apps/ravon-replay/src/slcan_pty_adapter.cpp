@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -117,6 +118,20 @@ hal::Status SlcanPtyAdapter::send(const hal::CanFrame& frame) {
     left -= static_cast<std::size_t>(written);
   }
   return {};
+}
+
+void SlcanPtyAdapter::drain(std::chrono::milliseconds timeout) const {
+  // The pty hands written bytes to the slave's queue asynchronously: an empty queue counts only once it
+  // has stayed empty for a while.
+  using Clock = std::chrono::steady_clock;
+  const auto until = Clock::now() + timeout;
+  auto empty_since = Clock::now();
+  while (Clock::now() < until && Clock::now() - empty_since < std::chrono::milliseconds(200)) {
+    int pending = 0;
+    if (::ioctl(slave_.get(), FIONREAD, &pending) != 0) return;
+    if (pending > 0) empty_since = Clock::now();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 }  // namespace ravon::replay

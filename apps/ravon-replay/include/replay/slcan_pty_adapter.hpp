@@ -4,6 +4,7 @@
 // commands and receives the frames given to send(), with millisecond stamps once it asked for them (Z1).
 // The slave's path may be linked at a fixed name (the bench rig's /tmp/ravon-bench-slcan).
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -29,6 +30,9 @@ class SlcanPtyAdapter {
   bool channel_open() const { return open_; }  // the host sent 'O' and no 'C' since
   // Writes the frame as a received-frame line; kInvalidData when SLCAN cannot carry it.
   hal::Status send(const hal::CanFrame& frame);
+  // Waits until the client has read every line sent (or `timeout` passed), so that ending the adapter
+  // loses none of them.
+  void drain(std::chrono::milliseconds timeout) const;
 
  private:
   SlcanPtyAdapter() = default;
