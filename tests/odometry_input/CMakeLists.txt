@@ -1,5 +1,6 @@
 # ravon::odometry_input: the prior builder on scripted histories, the feed's thread on scripted sources,
-# the rig's sources and the wheel trajectory.
-ravon_add_test(odometry_input_prior_tests SOURCES prior_builder_test.cpp LINKS ravon::odometry_input)
-ravon_add_test(odometry_input_feed_tests SOURCES odometry_feed_test.cpp LINKS ravon::odometry_input
-               LABELS threaded)
+# the rig's sources (the simulated DSP through the whole CAN chain) and the wheel trajectory.
+ravon_add_test(odometry_input_prior_tests SOURCES prior_builder_test.cpp wheel_trajectory_test.cpp
+               LINKS ravon::odometry_input)
+ravon_add_test(odometry_input_feed_tests SOURCES odometry_feed_test.cpp rig_source_test.cpp
+               LINKS ravon::odometry_input LABELS threaded)
