@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   for (const auto& file : sources->copies) {
     const std::string name = file == sources->copies.front() && !config_file.empty()
                                  ? std::string("rig.yaml")
-                                 : "rig_" + file.filename().string();
+                                 : file.filename().string();  // where the rig.yaml copy finds it
     if (auto status = (*recorder)->copy_file(file, name); !status) {
       spdlog::error("{}", status.error().message);
       return 1;
