@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <cmath>
 #include <random>
 
 #include "synthetic_tracks.hpp"
@@ -155,6 +157,62 @@ TEST_F(GateTest, ALargeDisturberInOneCornerDoesNotMakeTheOdometryDistrusted) {
   const Counts c = score(verdicts, outlier);
   EXPECT_EQ(c.false_negative, 0);
   EXPECT_EQ(c.false_positive, 0);
+}
+
+TEST_F(GateTest, ADisturberInsideTheOdometrysSlackThatOutnumbersTheWorldIsStillRejected) {
+  // Two thirds of the tracks lie on an object that tilts against the world. Its motion lies at a
+  // Mahalanobis distance^2 of 8 from the odometry's: inside the coarse gate and the prior's chi^2 bound, and
+  // the best supported motion; but far less probable under the prior than the world's.
+  const MotionPrior prior = camera_prior(straight(0.3), test_vehicle_from_camera());
+  auto tracks = static_scene(geometry, prior.camera_delta, 60, 13);
+  Eigen::Matrix<double, 6, 1> tilt = Eigen::Matrix<double, 6, 1>::Zero();
+  tilt(3) = 1;
+  const double angle = std::sqrt(8 / tilt.dot(prior.covariance.ldlt().solve(tilt)));
+  ASSERT_GT(geometry.fy * angle, 4);  // px of wrong flow
+  Eigen::Isometry3d object_motion = prior.camera_delta;
+  object_motion.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()) * object_motion.linear();
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(20, 620), v(20, 460), z(4, 8);
+  std::vector<bool> outlier(tracks.size(), false);
+  while (tracks.size() < 180) {
+    const double depth = z(rng);
+    const Eigen::Vector3d p((u(rng) - geometry.cx) * depth / geometry.fx,
+                            (v(rng) - geometry.cy) * depth / geometry.fy, depth);
+    const StereoObservation moved = geometry.project(object_motion * p, 0);
+    if (moved.u_left < 0 || moved.u_left >= geometry.width || moved.v < 0 || moved.v >= geometry.height)
+      continue;
+    tracks.push_back(observe(geometry, p, object_motion, static_cast<std::uint32_t>(tracks.size())));
+    outlier.push_back(true);
+  }
+  std::vector<TrackClass> verdicts(tracks.size());
+  gate.classify(tracks, prior, geometry, verdicts);
+  EXPECT_TRUE(gate.prior_trusted());
+  EXPECT_TRUE(gate.outcome().refined);
+  const Counts c = score(verdicts, outlier);
+  EXPECT_EQ(c.false_negative, 0);
+  EXPECT_LE(c.false_positive, 3);
+}
+
+TEST_F(GateTest, APoseOutsideTheTrustedPriorsUncertaintyIsOverruledByTheConfirmedMotion) {
+  const MotionPrior prior = camera_prior(straight(0.3), test_vehicle_from_camera());
+  auto tracks = static_scene(geometry, prior.camera_delta, 200, 15);
+  std::vector<TrackClass> verdicts(tracks.size());
+  gate.classify(tracks, prior, geometry, verdicts);
+  ASSERT_TRUE(gate.prior_trusted());
+  EXPECT_FALSE(gate.overrule(&prior.camera_delta));
+  Eigen::Isometry3d far = prior.camera_delta;
+  far.translation() += Eigen::Vector3d(0.2, 0, 0);
+  const auto replaced = gate.overrule(&far);
+  ASSERT_TRUE(replaced);
+  EXPECT_LT((replaced->translation() - prior.camera_delta.translation()).norm(), 0.01);
+  ASSERT_TRUE(gate.overrule(nullptr));  // vision found no pose: the step is bridged
+
+  // A distrusted prior never overrules vision.
+  const MotionPrior wrong = camera_prior(straight(0.4), test_vehicle_from_camera());
+  auto still = static_scene(geometry, Eigen::Isometry3d::Identity(), 200, 16);
+  gate.classify(still, wrong, geometry, verdicts);
+  ASSERT_FALSE(gate.prior_trusted());
+  EXPECT_FALSE(gate.overrule(nullptr));
 }
 
 }  // namespace
