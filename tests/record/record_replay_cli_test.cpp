@@ -12,7 +12,9 @@
 #include <sstream>
 #include <thread>
 
+#include "../aravis/child_process.hpp"
 #include "drivers/can/slcan_bus.hpp"
+#include "fake_stereo/loopback_address.hpp"
 #include "mocks/recording/recording_reader.hpp"
 #include "mocks/recording/recording_writer.hpp"
 #include "record_fixtures.hpp"
@@ -182,6 +184,68 @@ TEST(RavonReplay, PlaysARecordingIntoThePipelineAndWritesTheTrajectories) {
   std::size_t rows = 0;
   for (std::string line; std::getline(tum, line);) rows += !line.empty() && line[0] != '#' ? 1 : 0;
   EXPECT_EQ(rows, 8u);
+}
+
+// The bench as bench.yaml describes it, all from the command line: ravon-fake-stereo serving the simulated
+// world, ravon-replay playing DSP frames through an SLCAN adapter emulated on a pty, and ravon-record with
+// a rig file naming both.
+TEST(RavonRecord, RecordsTheBenchFromARigFileWithGigeCamerasAndSlcan) {
+  for (const char* address : {"127.0.22.1", "127.0.22.2"}) {
+    if (auto status = fake_stereo::ensure_local_address(address); !status)
+      GTEST_SKIP() << "no loopback address for the fake cameras: " << status.error().message;
+  }
+  TempFolder temp;
+  const fs::path can = can_recording(temp.path() / "can", 100);
+  const fs::path link = temp.path() / "slcan";
+  aravis::testing::ChildProcess cameras = aravis::testing::ChildProcess::start(
+      {RAVON_FAKE_STEREO, "--left-address", "127.0.22.1", "--right-address", "127.0.22.2", "--left-serial",
+       "RIGREC-L", "--right-serial", "RIGREC-R", "--source", "sim", "--max-frames", "10"},
+      "ready", 180s);
+  ASSERT_TRUE(cameras.running()) << cameras.output();
+  Program adapter({RAVON_REPLAY, can.string(), "--bench", "--no-images", "--slcan-pty", link.string()},
+                  temp.path() / "replay.log");
+  for (int i = 0; i < 200 && !fs::exists(link); ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_TRUE(fs::exists(link)) << adapter.output();
+  const fs::path rig = temp.path() / "bench.yaml";
+  fs::copy_file(fs::path(RAVON_SOURCE_DIR) / "apps/rig/examples/bench_calibration.yaml",
+                temp.path() / "bench_calibration.yaml");
+  std::ofstream(rig) << R"(name: record-test-bench
+source: {kind: gige}
+cameras:
+  left: {id: RIGREC-L, pixel_format: Mono8}
+  right: {id: RIGREC-R, pixel_format: Mono8}
+  transport: {loopback: true, frame_timeout_ms: 1500}
+  pairing: {clock: device, tolerance_ms: 2}
+calibration: {format: opencv, path: bench_calibration.yaml}
+extrinsics:
+  vehicle_from_camera: {translation_m: [0.5, 0.15, 1.5], pitch_deg: 5.729578}
+can: {backend: slcan, device: )"
+                     << link.string() << R"(, bitrate: 500000}
+wheels: {mode: four_wheel, wheel_radius_m: 0.32, ticks_per_revolution: 2048, wheelbase_m: 1.6, track_m: 1.2}
+)";
+  const fs::path root = temp.path() / "bench";
+  Program record({RAVON_RECORD, "--config", rig.string(), "--duration", "4", "-o", root.string()},
+                 temp.path() / "record.log");
+  ASSERT_EQ(record.wait(60s), 0) << record.output();
+  EXPECT_EQ(adapter.wait(10s), 0) << adapter.output();
+  const std::string output = record.output();
+  EXPECT_NE(output.find("CAN frames  offered 300, written 300, dropped 0"), std::string::npos) << output;
+  EXPECT_NE(output.find("wheel samples 100, odometry rows 100"), std::string::npos) << output;
+
+  auto reader = mocks::recording::RecordingReader::open(root);
+  ASSERT_TRUE(reader) << reader.error().message;
+  auto stereo = reader->stereo();
+  ASSERT_TRUE(stereo) << stereo.error().message;
+  EXPECT_GE(stereo->pairs.size(), 10u) << "4 s at the simulated world's 10 Hz";
+  EXPECT_EQ(stereo->pairs.size(), number_after(output, "pairs       offered ")) << output;
+  auto frames = reader->can_frames();
+  ASSERT_TRUE(frames) << frames.error().message;
+  ASSERT_EQ(frames->size(), 300u);
+  EXPECT_EQ(frames->front().stamp_source, hal::StampSource::kUserSpace);
+  EXPECT_TRUE(frames->front().adapter_time.has_value()) << "the SLCAN adapter's own stamps are kept";
+  EXPECT_TRUE(fs::is_regular_file(root / "rig.yaml"));
+  EXPECT_TRUE(fs::is_regular_file(root / "bench_calibration.yaml"));
+  EXPECT_TRUE(fs::is_regular_file(root / "odometry0" / "data.csv"));
 }
 
 }  // namespace
