@@ -20,19 +20,21 @@ FeatureDetector::FeatureDetector(const DetectorParams& params, cv::Size image_si
 
 void FeatureDetector::compute_response(const ImagePyramid& pyramid) {
   response_.setTo(0);
-  compute_response(pyramid, cv::Rect(0, 0, size_.width, size_.height));
+  const cv::Rect all(0, 0, size_.width, size_.height);
+  compute_response(pyramid, all, all);
 }
 
-void FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect area) {
+float FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect area, cv::Rect max_area) {
   // The pyramid stores image and derivative levels interleaved; [1] holds level 0's (Ix, Iy) as CV_16SC2.
   const cv::Mat& derivatives = pyramid.levels()[1];
   // Rows and columns one beyond `area` feed its 3x3 sums; the outermost image pixels stay 0.
   const int x0 = std::max(0, area.x - 1), x1 = std::min(size_.width, area.x + area.width + 1);
   const int y0 = std::max(0, area.y - 1), y1 = std::min(size_.height, area.y + area.height + 1);
-  if (y1 - y0 < 3 || x1 - x0 < 3) return;
+  if (y1 - y0 < 3 || x1 - x0 < 3) return 0;
   const int n = x1 - x0;
   const float k = static_cast<float>(params_.harris_k);
-  // Per row: the tensor products, then their horizontal 3-sums (plain loops, so they vectorise).
+  // Per row: the tensor products, then their horizontal 3-sums (plain loops, so they vectorise: see
+  // vo/CMakeLists.txt for GCC).
   auto sum_row = [&](int y, float* out) {
     const short* d = derivatives.ptr<short>(y) + 2 * x0;
     float* xx = products_.data();
@@ -50,6 +52,7 @@ void FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect are
       for (int i = 1; i < n - 1; ++i) o[i] = in[i - 1] + in[i] + in[i + 1];
     }
   };
+  float strongest = 0;
   const std::size_t stride = static_cast<std::size_t>(3 * n);
   auto row = [&](int y) { return row_sums_.data() + static_cast<std::size_t>(y % 3) * stride; };
   sum_row(y0, row(y0));
@@ -67,7 +70,14 @@ void FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect are
       const float trace = sa + sc;
       out[i] = sa * sc - sb * sb - k * trace * trace;
     }
+    // The strongest response inside `area`, in a separate pass so that the loop above stays vectorised.
+    if (y >= max_area.y && y < max_area.y + max_area.height) {
+      const int first = std::max(1, max_area.x - x0),
+                last = std::min(n - 1, max_area.x + max_area.width - x0);
+      for (int i = first; i < last; ++i) strongest = std::max(strongest, out[i]);
+    }
   }
+  return strongest;
 }
 
 int FeatureDetector::bucket_of(cv::Point2f p) const {
@@ -163,10 +173,9 @@ int FeatureDetector::refill(const ImagePyramid& pyramid, std::vector<cv::Point2f
     if (bucket_fill_[static_cast<std::size_t>(b)] >= params_.features_per_bucket) continue;
     const cv::Rect area = bucket_rect(b);
     // One pixel more on each side, for the local-maximum test at the bucket's edge.
-    compute_response(pyramid, cv::Rect(area.x - 1, area.y - 1, area.width + 2, area.height + 2));
-    double bucket_max = 0;
-    cv::minMaxLoc(response_(area), nullptr, &bucket_max);
-    max_response = std::max(max_response, bucket_max);
+    const float bucket_max =
+        compute_response(pyramid, cv::Rect(area.x - 1, area.y - 1, area.width + 2, area.height + 2), area);
+    max_response = std::max(max_response, static_cast<double>(bucket_max));
   }
   if (!(max_response > 0)) return 0;
   const float threshold = static_cast<float>(max_response * params_.quality_level);

@@ -35,7 +35,9 @@ class FeatureDetector {
   };
   bool far_from_taken(cv::Point2f p) const;
   void take(cv::Point2f p);
-  void compute_response(const ImagePyramid& pyramid, cv::Rect area);
+  // Fills response_ over `area` and returns the strongest response inside `max_area` (0 when none is
+  // positive).
+  float compute_response(const ImagePyramid& pyramid, cv::Rect area, cv::Rect max_area);
   void fill_bucket(int bucket, int wanted, float threshold, std::vector<cv::Point2f>& points);
 
   static constexpr int kPerCell = 4;
