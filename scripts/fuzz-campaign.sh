@@ -71,11 +71,12 @@ for name in $targets; do
     -artifact_prefix="$artifacts/" "$work" "$corpus" >"$log" 2>&1
   rc=$?
   set -e
+  # The numbers from libFuzzer's log: the final stats, and cov/ft on its status lines ("#N\tINITED cov: ...").
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  cov_start=$(grep -m1 -E '^#[0-9]+ +INITED' "$log" | sed -n 's/.* cov: \([0-9]*\).*/\1/p')
-  cov_end=$(grep -E '^#[0-9]+ ' "$log" | grep ' cov: ' | tail -1 | sed -n 's/.* cov: \([0-9]*\).*/\1/p')
-  ft_end=$(grep -E '^#[0-9]+ ' "$log" | grep ' ft: ' | tail -1 | sed -n 's/.* ft: \([0-9]*\).*/\1/p')
+  cov_start=$(sed -n -E 's/^#[0-9]+[[:space:]]+INITED .*cov: ([0-9]+).*/\1/p' "$log" | head -1)
+  cov_end=$(sed -n -E 's/^#[0-9]+[[:space:]].* cov: ([0-9]+) .*/\1/p' "$log" | tail -1)
+  ft_end=$(sed -n -E 's/^#[0-9]+[[:space:]].* ft: ([0-9]+) .*/\1/p' "$log" | tail -1)
   crashes=$(find "$artifacts" -type f -printf '%f ' | sed 's/ $//')
   if ((rc != 0)) && [[ -z "$crashes" ]]; then crashes="exit $rc, see $log"; fi
   [[ -n "$crashes" ]] && status=1
