@@ -240,6 +240,7 @@ class Run {
           vo::draw_flow_overlay(left, report, record.overlay);
         }
         record.truth = item->frame->truth;
+        record.device_ticks = item->frame->stereo.left.stamps.device.ticks;
         first_frame = false;
       }
       pose = pose * delta.inverse();

@@ -58,11 +58,12 @@ struct RunOptions {
 
 // One pose, as the output stage sees it.
 struct PoseRecord {
-  std::uint64_t index = 0;    // frames and placeholders in source order
-  std::int64_t t_ns = 0;      // the exposure on system time (datasets: their stamp)
-  bool camera_lost = false;   // no images: the pose is the odometry's
-  bool vo_restarted = false;  // the first frame after a camera gap: the VO started again
-  bool clock_step = false;    // the camera clock mapper re-anchored at this frame
+  std::uint64_t index = 0;         // frames and placeholders in source order
+  std::int64_t t_ns = 0;           // the exposure on system time (datasets: their stamp)
+  std::uint64_t device_ticks = 0;  // the left camera's own stamp (0 when camera_lost)
+  bool camera_lost = false;        // no images: the pose is the odometry's
+  bool vo_restarted = false;       // the first frame after a camera gap: the VO started again
+  bool clock_step = false;         // the camera clock mapper re-anchored at this frame
   std::uint32_t clock_epoch = 0;
   odometry_input::FramePrior odometry;  // the prior built for this frame (or why there is none)
   bool vo_ok = false;
