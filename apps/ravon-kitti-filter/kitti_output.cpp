@@ -10,7 +10,8 @@ namespace {
 constexpr const char* kHeader =
     "odometry,odometry_seed,paste_seed,coverage_target,coverage_measured,mode,frames,path_m,end_drift_"
     "percent,"
-    "ate_m,rpe1_percent,failures,distrusted_frames,wrong_flow_recall,wrong_flow_precision,scored_tracks,"
+    "ate_m,rpe1_percent,failures,distrusted_frames,overruled_frames,wrong_flow_recall,wrong_flow_precision,"
+    "scored_tracks,"
     "truly_wrong_tracks,rejected_tracks,rejected_on_paste,inliers_on_paste";
 
 const CellResult* find(const std::vector<CellResult>& cells, double coverage) {
@@ -44,17 +45,23 @@ std::optional<Bar> bar(const std::vector<CellResult>& cells) {
 void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector<CellResult>& cells) {
   out << describe_odometry(run.odometry()) << '\n';
   char line[512];
-  std::snprintf(line, sizeof line, "%5s %5s %-4s %6s %7s %7s %7s %5s %6s %7s %7s %7s %7s\n", "cov%", "meas%",
-                "mode", "frames", "drift%", "ATE_m", "RPE1%", "fails", "distr", "recall", "precis", "wrong",
-                "leaked");
+  std::snprintf(line, sizeof line, "%5s %5s %-4s %6s %7s %7s %7s %5s %6s %6s %7s %7s %7s %7s\n", "cov%",
+                "meas%", "mode", "frames", "drift%", "ATE_m", "RPE1%", "fails", "distr", "overr", "recall",
+                "precis", "wrong", "leaked");
   out << line;
   for (const CellResult& c : cells) {
     for (const auto& [name, m] : {std::pair{"off", &c.off}, std::pair{"on", &c.on}}) {
+      // Without patches there is nothing to score.
+      char recall[16] = "-", precision[16] = "-";
+      if (c.coverage_measured > 0) {
+        std::snprintf(recall, sizeof recall, "%.3f", m->recall());
+        std::snprintf(precision, sizeof precision, "%.3f", m->precision());
+      }
       std::snprintf(line, sizeof line,
-                    "%5.0f %5.1f %-4s %6d %7.3f %7.3f %7.3f %5d %6d %7.3f %7.3f %7ld %7ld\n",
+                    "%5.0f %5.1f %-4s %6d %7.3f %7.3f %7.3f %5d %6d %6d %7s %7s %7ld %7ld\n",
                     100 * c.coverage_target, 100 * c.coverage_measured, name, m->frames, m->end_drift_percent,
-                    m->ate_m, m->rpe1_percent, m->failures, m->distrusted_frames, m->recall(), m->precision(),
-                    m->truly_wrong, m->inliers_on_paste);
+                    m->ate_m, m->rpe1_percent, m->failures, m->distrusted_frames, m->overruled_frames, recall,
+                    precision, m->truly_wrong, m->inliers_on_paste);
       out << line;
     }
   }
@@ -81,16 +88,38 @@ hal::Status write_csv(const std::string& path, const KittiFilterRun& run,
     char buffer[512];
     std::snprintf(
         buffer, sizeof buffer,
-        "derived_from_ground_truth,%llu,%llu,%.2f,%.4f,%s,%d,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%.4f,%ld,%ld,"
+        "derived_from_ground_truth,%llu,%llu,%.2f,%.4f,%s,%d,%.2f,%.4f,%.4f,%.4f,%d,%d,%d,%.4f,%.4f,%ld,%ld,"
         "%ld,%ld,%ld",
         static_cast<unsigned long long>(run.options().odometry.seed),
         static_cast<unsigned long long>(run.options().paste.seed), c.coverage_target, c.coverage_measured,
         mode, m.frames, m.path_length_m, m.end_drift_percent, m.ate_m, m.rpe1_percent, m.failures,
-        m.distrusted_frames, m.recall(), m.precision(), m.scored_tracks, m.truly_wrong, m.rejected,
-        m.rejected_on_paste, m.inliers_on_paste);
+        m.distrusted_frames, m.overruled_frames, m.recall(), m.precision(), m.scored_tracks, m.truly_wrong,
+        m.rejected, m.rejected_on_paste, m.inliers_on_paste);
     return std::string(buffer);
   };
   for (const CellResult& c : cells) file << row(c, "off", c.off) << '\n' << row(c, "on", c.on) << '\n';
+  if (!file.flush()) return hal::make_error(hal::ErrorCode::kIo, "writing " + path + " failed");
+  return {};
+}
+
+hal::Status write_frame_log(const std::string& path, const std::vector<CellResult>& cells) {
+  std::ofstream file(path);
+  if (!file) return hal::make_error(hal::ErrorCode::kIo, "cannot open " + path + " for writing");
+  file
+      << "coverage_target,mode,frame,ok,new_keyframe,distrusted,overruled,stereo_matched,inliers,truly_wrong,"
+         "wrong_rejected,rejected,rejected_on_paste,inliers_on_paste,gate_consistent,gate_wrong,gate_refined,"
+         "rejected_consensus,consensus_cells\n";
+  for (const CellResult& c : cells) {
+    for (const FrameRow& f : c.frame_log) {
+      char buffer[256];
+      std::snprintf(buffer, sizeof buffer, "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d",
+                    c.coverage_target, f.filtered ? "on" : "off", f.frame, f.ok, f.new_keyframe, f.distrusted,
+                    f.overruled, f.stereo_matched, f.inliers, f.truly_wrong, f.wrong_rejected, f.rejected,
+                    f.rejected_on_paste, f.inliers_on_paste, f.consistent, f.wrong, f.refined,
+                    f.rejected_consensus, f.consensus_cells);
+      file << buffer << '\n';
+    }
+  }
   if (!file.flush()) return hal::make_error(hal::ErrorCode::kIo, "writing " + path + " failed");
   return {};
 }

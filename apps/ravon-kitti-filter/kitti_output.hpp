@@ -17,6 +17,8 @@ std::string describe_odometry(const DerivedOdometry& odometry);
 void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector<CellResult>& cells);
 hal::Status write_csv(const std::string& path, const KittiFilterRun& run,
                       const std::vector<CellResult>& cells);
+// One row per VO step of each mode and coverage.
+hal::Status write_frame_log(const std::string& path, const std::vector<CellResult>& cells);
 // One row per frame pair: the derived delta and its covariance.
 hal::Status write_odometry_csv(const std::string& path, const KittiFilterRun& run);
 

@@ -68,7 +68,12 @@ bool moves_on_its_own(const Scene& s, const cv::Point2f& previous, int patch, st
 
 void score_tracks(Mode& mode, const Scene& scene, const cv::Mat& ids, std::size_t now, bool filtered) {
   if (!mode.key_frame) return;
+  ModeResult& r = mode.result;
   for (const vo::TrackReport& t : mode.odometry.report().tracks) {
+    const std::uint8_t key_id = id_at(mode.key_ids, t.previous);
+    const bool on_paste = key_id != 0 || id_at(ids, t.current) != 0;
+    // Counted whatever the verdict: a step the gate left vision-only can leak as well.
+    if (on_paste && t.status == vo::TrackStatus::kInlier) ++r.inliers_on_paste;
     bool rejected = false;
     if (filtered) {
       if (t.classification == vo::TrackClass::kUnclassified) continue;
@@ -77,10 +82,7 @@ void score_tracks(Mode& mode, const Scene& scene, const cv::Mat& ids, std::size_
       if (t.status != vo::TrackStatus::kInlier && t.status != vo::TrackStatus::kOutlier) continue;
       rejected = t.status == vo::TrackStatus::kOutlier;
     }
-    ModeResult& r = mode.result;
     ++r.scored_tracks;
-    const std::uint8_t key_id = id_at(mode.key_ids, t.previous);
-    const bool on_paste = key_id != 0 || id_at(ids, t.current) != 0;
     if (key_id != 0 && moves_on_its_own(scene, t.previous, key_id - 1, *mode.key_frame, now)) {
       ++r.truly_wrong;
       if (rejected) ++r.wrong_rejected;
@@ -89,8 +91,34 @@ void score_tracks(Mode& mode, const Scene& scene, const cv::Mat& ids, std::size_
       ++r.rejected;
       if (on_paste) ++r.rejected_on_paste;
     }
-    if (on_paste && t.status == vo::TrackStatus::kInlier) ++r.inliers_on_paste;
   }
+}
+
+FrameRow frame_row(const Mode& mode, const ModeResult& before, bool filtered, std::size_t frame,
+                   const vo::GateOutcome* gate) {
+  const vo::FrameReport& report = mode.odometry.report();
+  const ModeResult& r = mode.result;
+  FrameRow row{.filtered = filtered,
+               .frame = frame,
+               .ok = report.ok,
+               .new_keyframe = report.new_keyframe,
+               .distrusted = report.prior_distrusted,
+               .overruled = report.filter_overruled,
+               .stereo_matched = report.stereo_matched,
+               .inliers = report.inliers,
+               .truly_wrong = r.truly_wrong - before.truly_wrong,
+               .wrong_rejected = r.wrong_rejected - before.wrong_rejected,
+               .rejected = r.rejected - before.rejected,
+               .rejected_on_paste = r.rejected_on_paste - before.rejected_on_paste,
+               .inliers_on_paste = r.inliers_on_paste - before.inliers_on_paste};
+  if (gate) {
+    row.consistent = gate->consistent;
+    row.wrong = gate->wrong;
+    row.refined = gate->refined;
+    row.rejected_consensus = gate->rejected_consensus;
+    row.consensus_cells = gate->consensus_cells;
+  }
+  return row;
 }
 
 void finish(Mode& mode, const eval::Trajectory& truth) {
@@ -191,8 +219,12 @@ hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
       }
       mode->camera_pose = mode->camera_pose * delta.inverse();
       mode->camera_poses.push_back(mode->camera_pose);
+      const ModeResult before = mode->result;
       score_tracks(*mode, scene, ids, i, filtered);
       if (filtered && report.prior_distrusted) ++mode->result.distrusted_frames;
+      if (filtered && report.filter_overruled) ++mode->result.overruled_frames;
+      cell.frame_log.push_back(
+          frame_row(*mode, before, filtered, i, filtered && prior ? &gate.outcome() : nullptr));
       if (filtered && !options_.overlay_dir.empty()) {
         vo::draw_flow_overlay(left, report, overlay);
         char name[64];

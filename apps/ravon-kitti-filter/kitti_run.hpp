@@ -34,6 +34,7 @@ struct ModeResult {
   double rpe1_percent = 0;
   int failures = 0;           // failed VO steps (filter on: the odometry bridged them)
   int distrusted_frames = 0;  // filter on: frames where the gate judged the odometry wrong
+  int overruled_frames = 0;   // filter on: frames where the gate replaced the vision pose
   // Wrong-flow classification against the paste mask (filter on: the gate; filter off: RANSAC's outliers).
   // Truly wrong: a track that starts on a patch whose own motion differs from the ego-motion flow at the
   // patch's depth by more than 2 px. A rejection is right when the track lies on a patch at the keyframe or
@@ -48,10 +49,28 @@ struct ModeResult {
   }
 };
 
+// One VO step of one mode, to see where pasted tracks leak.
+struct FrameRow {
+  bool filtered = false;  // the mode: filter on
+  std::size_t frame = 0;
+  bool ok = false;
+  bool new_keyframe = false;
+  bool distrusted = false;
+  bool overruled = false;
+  int stereo_matched = 0, inliers = 0;
+  long truly_wrong = 0, wrong_rejected = 0, rejected = 0, rejected_on_paste = 0, inliers_on_paste = 0;
+  // The gate (filter on): its verdicts, whether pass 2 refined the motion, and the vision-only consensus it
+  // weighed against the odometry.
+  int consistent = 0, wrong = 0;
+  bool refined = false;
+  int rejected_consensus = 0, consensus_cells = 0;
+};
+
 struct CellResult {
   double coverage_target = 0;
   double coverage_measured = 0;  // mean pasted share of the left image
   ModeResult off, on;
+  std::vector<FrameRow> frame_log;
 };
 
 class KittiFilterRun {

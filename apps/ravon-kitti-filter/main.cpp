@@ -1,7 +1,8 @@
 // ravon-kitti-filter: issue 9 on real images. Runs a KITTI sequence (default: the 06 excerpt in
 // ../shared/data) with pasted moving disturbers at each coverage, the VO with the odometry filter off
 // (vision only) and on (vision + the prediction and gate from wheel odometry DERIVED from the ground
-// truth), and prints one table; writes it as kitti_filter.csv and the derived odometry as odometry.csv.
+// truth), and prints one table; writes it as kitti_filter.csv, each step in frames.csv and the derived
+// odometry as odometry.csv.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -39,6 +40,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--paste-seed", options.paste.seed, "seed of the pasted disturbers")->capture_default_str();
   app.add_option("--patches", options.paste.patches, "number of pasted patches")->capture_default_str();
+  std::vector<int> texture_range{options.paste.texture_low, options.paste.texture_high};
+  app.add_option("--texture-range", texture_range, "grey levels of the pasted texture: low high")
+      ->expected(2)
+      ->capture_default_str();
   app.add_option("--odometry-seed", options.odometry.seed, "seed of the derived odometry's errors")
       ->capture_default_str();
   app.add_option("--scale-error", options.odometry.scale_error,
@@ -55,51 +60,78 @@ int main(int argc, char** argv) {
   app.add_option("--time-offset-ms", time_offset_ms,
                  "odometry clock lag behind the cameras, ms; negative: drawn from the seed in [5, 20] ms")
       ->capture_default_str();
+  std::vector<std::uint64_t> seeds;
+  app.add_option("--seeds", seeds,
+                 "run once per seed, each setting both the paste and the odometry seed (overrides both); "
+                 "each run writes into <output>/seed<N>");
   app.add_option(
       "--overlays", options.overlay_dir,
       "folder to save the filter-on flow overlay of every frame as PNG (kept blue, rejected yellow)");
-  app.add_option("--output", output, "folder for kitti_filter.csv and odometry.csv")->capture_default_str();
+  app.add_option("--output", output, "folder for kitti_filter.csv, frames.csv (per step) and odometry.csv")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   options.sequence = sequence;
+  options.paste.texture_low = texture_range[0];
+  options.paste.texture_high = texture_range[1];
   if (time_offset_ms >= 0) options.odometry.time_offset_s = time_offset_ms / 1000;
-  for (const std::string& folder : {output, options.overlay_dir}) {
-    if (folder.empty()) continue;
-    std::error_code made;
-    std::filesystem::create_directories(folder, made);
-    if (made) {
-      spdlog::error("{}: {}", folder, made.message());
-      return 1;
-    }
-  }
-  auto run = kf::KittiFilterRun::create(options);
-  if (!run) {
-    spdlog::error("{}", run.error().message);
-    return 1;
-  }
-  spdlog::info("{}", kf::describe_odometry(run->odometry()));
-  std::vector<kf::CellResult> cells;
   for (const double coverage : coverages) {
     if (coverage < 0 || coverage > 90) {
       spdlog::error("--coverage {}: must lie in 0..90", coverage);
       return 2;
     }
-    spdlog::info("running {} frames at {}% pasted coverage", run->frames(), coverage);
-    auto cell = run->run_cell(coverage / 100);
-    if (!cell) {
-      spdlog::error("{}% coverage: {}", coverage, cell.error().message);
+  }
+  // One run per seed; with several, each writes into its own subfolder.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> seed_pairs{
+      {options.odometry.seed, options.paste.seed}};
+  if (!seeds.empty()) {
+    seed_pairs.clear();
+    for (const std::uint64_t seed : seeds) seed_pairs.emplace_back(seed, seed);
+  }
+  const std::string overlay_root = options.overlay_dir;
+  for (const auto& [odometry_seed, paste_seed] : seed_pairs) {
+    options.odometry.seed = odometry_seed;
+    options.paste.seed = paste_seed;
+    const std::string suffix = seed_pairs.size() > 1 ? "/seed" + std::to_string(paste_seed) : "";
+    const std::string folder = output + suffix;
+    options.overlay_dir = overlay_root.empty() ? "" : overlay_root + suffix;
+    for (const std::string& made_folder : {folder, options.overlay_dir}) {
+      if (made_folder.empty()) continue;
+      std::error_code made;
+      std::filesystem::create_directories(made_folder, made);
+      if (made) {
+        spdlog::error("{}: {}", made_folder, made.message());
+        return 1;
+      }
+    }
+    auto run = kf::KittiFilterRun::create(options);
+    if (!run) {
+      spdlog::error("{}", run.error().message);
       return 1;
     }
-    cells.push_back(*cell);
-  }
-  kf::print_table(std::cout, *run, cells);
-  for (const auto& status : {kf::write_csv(output + "/kitti_filter.csv", *run, cells),
-                             kf::write_odometry_csv(output + "/odometry.csv", *run)}) {
-    if (!status) {
-      spdlog::error("{}", status.error().message);
-      return 1;
+    spdlog::info("{}", kf::describe_odometry(run->odometry()));
+    std::vector<kf::CellResult> cells;
+    for (const double coverage : coverages) {
+      spdlog::info("running {} frames at {}% pasted coverage (paste seed {})", run->frames(), coverage,
+                   paste_seed);
+      auto cell = run->run_cell(coverage / 100);
+      if (!cell) {
+        spdlog::error("{}% coverage: {}", coverage, cell.error().message);
+        return 1;
+      }
+      cells.push_back(*cell);
     }
+    std::cout << "paste seed " << paste_seed << ", ";
+    kf::print_table(std::cout, *run, cells);
+    for (const auto& status : {kf::write_csv(folder + "/kitti_filter.csv", *run, cells),
+                               kf::write_frame_log(folder + "/frames.csv", cells),
+                               kf::write_odometry_csv(folder + "/odometry.csv", *run)}) {
+      if (!status) {
+        spdlog::error("{}", status.error().message);
+        return 1;
+      }
+    }
+    std::cout << "wrote kitti_filter.csv, frames.csv and odometry.csv to " << folder << "\n\n";
   }
-  std::cout << "wrote " << output << "/kitti_filter.csv and " << output << "/odometry.csv\n";
   return 0;
 }

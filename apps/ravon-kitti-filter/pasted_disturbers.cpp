@@ -80,10 +80,11 @@ double simulate(const std::vector<Draw>& draws, const std::vector<cv::Size>& siz
   return frames > 0 ? share_sum / static_cast<double>(frames) : 0;
 }
 
-cv::Mat make_texture(cv::Size size, int cell_px, std::uint64_t seed) {
+cv::Mat make_texture(cv::Size size, const PasteOptions& options, std::uint64_t seed) {
+  const int cell_px = options.texture_cell_px;
   cv::RNG rng(seed);
   cv::Mat coarse((size.height + cell_px - 1) / cell_px, (size.width + cell_px - 1) / cell_px, CV_8U);
-  rng.fill(coarse, cv::RNG::UNIFORM, 20, 236);
+  rng.fill(coarse, cv::RNG::UNIFORM, options.texture_low, options.texture_high + 1);
   cv::Mat texture;
   cv::resize(coarse, texture, cv::Size(coarse.cols * cell_px, coarse.rows * cell_px), 0, 0,
              cv::INTER_NEAREST);
@@ -114,6 +115,8 @@ hal::Result<PastedDisturbers> PastedDisturbers::create(const PasteOptions& optio
   if (!(options.min_speed_px >= 0 && options.min_speed_px <= options.max_speed_px))
     return refuse("speed range must be non-negative and ordered");
   if (options.texture_cell_px < 1) return refuse("texture cell must be at least 1 px");
+  if (options.texture_low < 0 || options.texture_low > options.texture_high || options.texture_high > 255)
+    return refuse("texture grey levels must satisfy 0 <= low <= high <= 255");
 
   PastedDisturbers out;
   out.width_ = width;
@@ -156,7 +159,7 @@ hal::Result<PastedDisturbers> PastedDisturbers::create(const PasteOptions& optio
   out.mean_coverage_ =
       simulate(draws, out.sizes_, width, height, frames, min_disparity, max_disparity, 1, &out.states_);
   for (std::size_t k = 0; k < draws.size(); ++k) {
-    out.textures_.push_back(make_texture(out.sizes_[k], options.texture_cell_px, draws[k].texture_seed));
+    out.textures_.push_back(make_texture(out.sizes_[k], options, draws[k].texture_seed));
   }
   return out;
 }

@@ -25,6 +25,7 @@ struct PasteOptions {
   double min_speed_px = 3, max_speed_px = 10;  // the patch's own image motion per frame
   double max_disparity_rate_px = 0.4;          // per frame
   int texture_cell_px = 6;                     // grain of the random texture
+  int texture_low = 20, texture_high = 235;    // its grey levels, uniform in [low, high]
 };
 
 struct PatchState {

@@ -1,23 +1,21 @@
 // Issue 9's bar on real images, on the KITTI 06 excerpt in ../shared/data (skipped when it is absent):
 // with wheel odometry derived from the ground truth and 25 % of the image pasted with moving disturbers,
-// the filter-on run stays within 1.5 x the end-point drift of its own run on the clean images.
+// the filter-on run stays within 1.5 x the end-point drift of its own run on the clean images. The default
+// seeds (1) are checked; other paste seeds do not reach the bar (apps/ravon-kitti-filter/README.md): there
+// the patches hide most of the background's features, which even textureless occluders of the same size do.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "kitti_output.hpp"
 #include "kitti_run.hpp"
+#include "test_support/shared_data.hpp"
 
 namespace ravon::kitti_filter {
 namespace {
 
-std::filesystem::path shared_data() {
-  const char* root = std::getenv("RAVON_SHARED_DATA");
-  return root != nullptr ? std::filesystem::path(root)
-                         : std::filesystem::path(RAVON_SOURCE_DIR "/../shared/data");
-}
+using test_support::shared_data;
 
 TEST(KittiFilterRegression, FilterOnAt25PercentPastedStaysWithinOneAndAHalfTimesCleanDrift) {
   const auto folder = shared_data() / "kitti/sequences/06";
@@ -43,6 +41,8 @@ TEST(KittiFilterRegression, FilterOnAt25PercentPastedStaysWithinOneAndAHalfTimes
   RecordProperty("pasted_drift_percent", std::to_string(b->drift_percent));
   EXPECT_TRUE(b->met()) << b->drift_percent << " % against " << b->clean_drift_percent << " % clean";
   EXPECT_EQ(pasted.on.failures, 0);
+  // Vision alone follows the disturbers; the filter is what keeps the pose.
+  EXPECT_LT(pasted.on.end_drift_percent, pasted.off.end_drift_percent / 10);
   // The pasted disturbers must be a real test: most of their tracks are truly wrong flow, and the gate
   // rejects them.
   EXPECT_GT(pasted.on.truly_wrong, 1000);
