@@ -18,7 +18,7 @@ struct DetectorParams {
 struct TrackerParams {
   int window_px = 11;
   int levels = 4;         // pyramid levels above the base image
-  int check_levels = 1;   // the backward check starts at the forward result, so it needs few levels
+  int check_levels = 0;   // the backward check starts at the forward result: the base level suffices
   int guided_levels = 2;  // a stereo search seeded with the previous disparity needs fewer levels
   int max_iterations = 10;
   double epsilon = 0.02;
