@@ -70,11 +70,15 @@ StepResult StereoOdometry::step(const hal::StereoFrame& frame, const MotionPrior
   return step(view(frame.left.image), view(frame.right.image), frame.sequence, prior);
 }
 
+cv::Mat StereoOdometry::sparse_rows(const cv::Mat& image) {
+  // Every fourth row is plenty to tell a black or blinded frame, a change of exposure or a repeated frame
+  // (a new exposure differs by its noise on every row).
+  return cv::Mat(image.rows / 4, image.cols, image.type(), image.data, image.step[0] * 4);
+}
+
 double StereoOdometry::sparse_mean(const cv::Mat& image, double* stddev) {
-  // Every fourth row is plenty to tell a black or blinded frame, or a change of exposure.
-  const cv::Mat sparse(image.rows / 4, image.cols, image.type(), image.data, image.step[0] * 4);
   cv::Scalar mean, deviation;
-  cv::meanStdDev(sparse, mean, deviation);
+  cv::meanStdDev(sparse_rows(image), mean, deviation);
   if (stddev != nullptr) *stddev = deviation[0];
   return mean[0];
 }
@@ -122,10 +126,11 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
   if (left_stddev < params_.failure.min_image_stddev || right_stddev < params_.failure.min_image_stddev) {
     return fail(FailureReason::kBlankImage, start);
   }
-  if (has_previous_ && cv::norm(left_raw, previous_raw_, cv::NORM_INF) == 0) {
+  const cv::Mat left_rows = sparse_rows(left_raw);
+  if (has_previous_ && cv::norm(left_rows, previous_rows_, cv::NORM_INF) == 0) {
     return fail(FailureReason::kIdenticalFrames, start);
   }
-  left_raw.copyTo(previous_raw_);
+  left_rows.copyTo(previous_rows_);
   has_previous_ = true;
 
   rectifier_.rectify(left_raw, right_raw, left_, right_);

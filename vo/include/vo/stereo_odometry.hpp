@@ -66,6 +66,7 @@ class StereoOdometry {
 
   StepResult fail(FailureReason reason, Clock::time_point start);
   StepResult finish(const Eigen::Isometry3d& key_to_current, Clock::time_point start);
+  static cv::Mat sparse_rows(const cv::Mat& image);
   static double sparse_mean(const cv::Mat& image, double* stddev);
   void start_keyframe(std::size_t kept);
   void seed_from_prior(const MotionPrior& prior);
@@ -87,8 +88,9 @@ class StereoOdometry {
   TrackFilter* filter_ = nullptr;
   Eigen::Isometry3d vehicle_from_camera_ = Eigen::Isometry3d::Identity();
 
-  cv::Mat left_, right_, previous_raw_, left_gain_, right_gain_;
-  double key_mean_ = 0;  // the keyframe's mean brightness
+  cv::Mat left_, right_, left_gain_, right_gain_;
+  cv::Mat previous_rows_;  // sparse_rows of the previous left image, to tell a repeated frame
+  double key_mean_ = 0;    // the keyframe's mean brightness
   bool has_previous_ = false;
   ImagePyramid key_pyramid_, left_pyramid_, right_pyramid_;
 
