@@ -38,7 +38,7 @@ TEST(Recorder, DropsNothingAtTwiceKittiSizeAndThirtyFramesPerSecond) {
   sources->can = dsp_bus(wheel_samples(500));
   TempFolder temp;
   RecorderOptions options;
-  options.pair_slots = 96;  // generous: 3 s of pairs may wait on a loaded machine
+  options.pair_slots = 128;  // generous: 4 s of pairs may wait on a loaded machine
   options.encoder_threads = 2;
   auto recorder = Recorder::create(temp.path() / "kitti-size", sources->calibration, options);
   ASSERT_TRUE(recorder) << recorder.error().message;

@@ -7,9 +7,11 @@
 //
 // The writer thread writes each pair once it and every pair before it are encoded, every CAN frame, the
 // wheel samples a DspDecoder assembles from them and, with a wheel geometry, the integrated wheel odometry
-// (odometry0/data.csv). An offer that finds its queue full is refused and counted as dropped; nothing
-// waits and memory stays bounded (the slots' buffers are reused). The first I/O error (a full disk) stops
-// the recording: it is kept (naming the file), later offers are refused, what was written stays readable.
+// (odometry0/data.csv: timestamp [ns] = the sample's recording time, sequence, x, y, yaw, distance, status
+// and the row-major 3x3 covariance of x, y, yaw; numbers read back exactly). An offer that finds its queue
+// full is refused and counted as dropped; nothing waits and memory stays bounded (the slots' buffers are
+// reused). The first I/O error (a full disk) stops the recording: it is kept (naming the file), later offers
+// are refused, what was written stays readable.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
