@@ -10,3 +10,15 @@ if(TARGET ravon_vo_app)
   add_dependencies(ravon_vo_signal_tests ravon-vo)
   target_compile_definitions(ravon_vo_signal_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
 endif()
+
+# The bench end to end: ravon-fake-stereo on loopback and ravon-vo --config, as two processes (root adds the
+# loopback addresses; without them it skips).
+if(TARGET ravon_vo_app)
+  ravon_add_test(ravon_vo_bench_tests SOURCES ravon_vo_bench_test.cpp ${PROJECT_SOURCE_DIR}/tests/aravis/child_process.cpp
+    LINKS ravon_fake_stereo_core ravon::aravis ravon::mocks_sim ravon::test_support ravon_trajectory_tools
+    LABELS threaded slow)
+  target_include_directories(ravon_vo_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/aravis)
+  add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo)
+  target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
+    RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
+endif()

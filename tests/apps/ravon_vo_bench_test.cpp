@@ -1,0 +1,125 @@
+// The bench end to end: ravon-fake-stereo serving the simulated world (track20) as two GigE Vision cameras on
+// loopback, and ravon-vo --config on a bench rig file reading them through Aravis, live. The poses are
+// matched to the simulated frames by their device stamps and scored against the world's truth.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fake_rig.hpp"
+#include "mocks/sim/world.hpp"
+#include "trajectory_metrics.hpp"
+
+namespace ravon::apps {
+namespace {
+
+using aravis::testing::FakeRigAddresses;
+
+std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, separator);) fields.push_back(field);
+  return fields;
+}
+
+TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
+  const FakeRigAddresses rig{"127.0.6.1", "127.0.6.2", "BENCH-L", "BENCH-R"};
+  if (auto why = aravis::testing::loopback_unavailable(rig))
+    GTEST_SKIP() << "no loopback addresses: " << *why;
+  fake_stereo::SourceOptions source;
+  source.kind = "sim";
+  source.max_frames = 156;
+  auto library = fake_stereo::load_library(source);
+  ASSERT_TRUE(library) << library.error().message;
+  auto world = mocks::sim::SimWorld::create(mocks::sim::SimConfig{});
+  ASSERT_TRUE(world) << world.error().message;
+
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ravon_vo_bench_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    // apps/rig/examples/bench.yaml with this test's camera serials and no CAN bus.
+    std::ofstream yaml(dir / "bench.yaml");
+    yaml << "name: bench-test\nsource: {kind: gige}\ncameras:\n"
+         << "  left: {id: " << rig.left_serial << ", pixel_format: Mono8, rate_hz: 10}\n"
+         << "  right: {id: " << rig.right_serial << ", pixel_format: Mono8, rate_hz: 10}\n"
+         << "  transport: {loopback: true, frame_timeout_ms: 1500}\n"
+         << "  pairing: {clock: device, tolerance_ms: 2}\n"
+         << "calibration: {format: opencv, path: " << RAVON_SOURCE_DIR
+         << "/apps/rig/examples/bench_calibration.yaml}\n"
+         << "extrinsics:\n  vehicle_from_camera: {translation_m: [0.5, 0.15, 1.5], roll_deg: 0, pitch_deg: "
+            "5.729578, yaw_deg: 0}\n"
+         << "can: {backend: none}\ntime: {camera_latency_ms: 4.0, pairing_wait_ms: 50}\n";
+  }
+  aravis::testing::ChildProcess server = aravis::testing::serve(rig, source, "both", {"--fps", "10"});
+  ASSERT_TRUE(server.running()) << server.output();
+  const std::string command = std::string(RAVON_VO_BINARY) + " --config " + (dir / "bench.yaml").string() +
+                              " --max-frames 150 --no-window --output " + (dir / "out").string() + " > " +
+                              (dir / "vo.log").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  server.stop();
+  std::ifstream log_file(dir / "vo.log");
+  std::stringstream log_text;
+  log_text << log_file.rdbuf();
+  const std::string log = log_text.str();
+  ASSERT_EQ(status, 0) << log;
+  const std::size_t summary = log.find("frames ");
+  std::printf("%s", summary == std::string::npos ? log.c_str() : log.substr(summary).c_str());
+
+  // Each pose's simulated frame, by the left device stamp (frames.csv's last column).
+  std::ifstream csv(dir / "out" / "frames.csv");
+  std::ifstream tum(dir / "out" / "trajectory.tum");
+  std::string header, row, pose_line;
+  std::getline(csv, header);
+  std::vector<std::size_t> index;
+  std::vector<Eigen::Isometry3d> estimate;
+  while (std::getline(csv, row) && std::getline(tum, pose_line)) {
+    const auto stamp = library->frame_for_stamp(std::stoull(split(row, ',').back()));
+    ASSERT_TRUE(stamp) << "a pose whose stamp is no simulated frame: " << row;
+    const std::vector<std::string> p = split(pose_line, ' ');
+    ASSERT_EQ(p.size(), 8u);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(std::stod(p[1]), std::stod(p[2]), std::stod(p[3]));
+    pose.linear() = Eigen::Quaterniond(std::stod(p[7]), std::stod(p[4]), std::stod(p[5]), std::stod(p[6]))
+                        .normalized()
+                        .toRotationMatrix();
+    index.push_back(*stamp);
+    estimate.push_back(pose);
+  }
+  // The cameras repeat the drive: score the longest stretch where the frames go forward.
+  std::size_t best_from = 0, best_length = 0;
+  for (std::size_t from = 0; from < index.size();) {
+    std::size_t to = from + 1;
+    while (to < index.size() && index[to] > index[to - 1]) ++to;
+    if (to - from > best_length) best_from = from, best_length = to - from;
+    from = to;
+  }
+  ASSERT_GE(best_length, 60u) << "too few consecutive frames to score";
+  eval::Trajectory est, truth;
+  const Eigen::Isometry3d origin = estimate[best_from].inverse();
+  for (std::size_t i = best_from; i < best_from + best_length; ++i) {
+    est.push_back(origin * estimate[i]);
+    truth.push_back((*world)->trajectory().at((*world)->frame_true_ns(index[i])).world_from_vehicle);
+  }
+  std::size_t skipped = 0;
+  for (std::size_t i = best_from + 1; i < best_from + best_length; ++i)
+    skipped += index[i] - index[i - 1] - 1;
+  const eval::TrajectoryMetrics m = eval::evaluate(est, truth);
+  std::printf(
+      "bench: %zu poses scored (frames %zu..%zu, %zu lost on the way), path %.2f m, end-point drift %.3f %%, "
+      "mean deviation %.4f m, ATE RMSE %.4f m\n",
+      best_length, index[best_from], index[best_from + best_length - 1], skipped, m.path_length_m,
+      m.end_drift_percent, m.mean_deviation_m, m.ate_rmse_m);
+  EXPECT_LE(m.end_drift_percent, 0.5);
+  EXPECT_LE(m.mean_deviation_m, 0.05);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ravon::apps
