@@ -1,9 +1,5 @@
 # ravon-vo: the stereo visual odometry on any source (a rig file, the simulated world, KITTI, ASL), with the
 # rig's wheel odometry, as a threaded pipeline. The library is what the tests drive in process.
-if(NOT TARGET ravon_odometry_input)
-  message(WARNING "ravon-vo needs ravon::odometry_input (apps/odometry-input); not built")
-  return()
-endif()
 add_library(ravon_vo_app STATIC pipeline_run.cpp rig_setup.cpp outputs.cpp camera_source.cpp dataset_source.cpp
   sim_source.cpp frame_log.cpp)
 ravon_target_defaults(ravon_vo_app)

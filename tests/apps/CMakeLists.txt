@@ -3,22 +3,18 @@ add_dependencies(apps_tests ravon-sim)
 target_compile_definitions(apps_tests PRIVATE RAVON_SIM_BINARY="$<TARGET_FILE:ravon-sim>")
 
 # ravon-vo: the pipeline in process (finite and scripted live sources, faults) and the program under SIGTERM.
-if(TARGET ravon_vo_app)
-  ravon_add_test(ravon_vo_pipeline_tests SOURCES ravon_vo_pipeline_test.cpp ravon_vo_faults_test.cpp
-    LINKS ravon_vo_app LABELS threaded)
-  ravon_add_test(ravon_vo_signal_tests SOURCES ravon_vo_signal_test.cpp LINKS ravon::hal LABELS threaded)
-  add_dependencies(ravon_vo_signal_tests ravon-vo)
-  target_compile_definitions(ravon_vo_signal_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
-endif()
+ravon_add_test(ravon_vo_pipeline_tests SOURCES ravon_vo_pipeline_test.cpp ravon_vo_faults_test.cpp
+  LINKS ravon_vo_app LABELS threaded)
+ravon_add_test(ravon_vo_signal_tests SOURCES ravon_vo_signal_test.cpp LINKS ravon::hal LABELS threaded)
+add_dependencies(ravon_vo_signal_tests ravon-vo)
+target_compile_definitions(ravon_vo_signal_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
 
 # The bench end to end: ravon-fake-stereo on loopback and ravon-vo --config, as two processes (root adds the
 # loopback addresses; without them it skips).
-if(TARGET ravon_vo_app)
-  ravon_add_test(ravon_vo_bench_tests SOURCES ravon_vo_bench_test.cpp ${PROJECT_SOURCE_DIR}/tests/aravis/child_process.cpp
-    LINKS ravon_fake_stereo_core ravon::aravis ravon::mocks_sim ravon::test_support ravon_trajectory_tools
-    LABELS threaded slow)
-  target_include_directories(ravon_vo_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/aravis)
-  add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo)
-  target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
-    RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
-endif()
+ravon_add_test(ravon_vo_bench_tests SOURCES ravon_vo_bench_test.cpp ${PROJECT_SOURCE_DIR}/tests/aravis/child_process.cpp
+  LINKS ravon_fake_stereo_core ravon::aravis ravon::mocks_sim ravon::test_support ravon_trajectory_tools
+  LABELS threaded slow)
+target_include_directories(ravon_vo_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/aravis)
+add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo)
+target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
+  RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
