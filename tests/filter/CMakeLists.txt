@@ -5,5 +5,6 @@ ravon_add_test(filter_tests
     flow_overlay_test.cpp
   LINKS ravon::vo)
 
-# The sweep on a short run (track20 at 0 and 25 % coverage, and slip, at 320x240): ~40 s, so it carries the `slow` label.
+# The sweep on a short run (track20 at 0 and 25 % coverage, and slip, at 320x240; 40 and 60 % at 640x480):
+# ~70 s, so it carries the `slow` label.
 ravon_add_test(filter_sweep_tests SOURCES sweep_regression_test.cpp LINKS ravon_sweep_core LABELS slow)

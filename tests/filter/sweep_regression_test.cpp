@@ -1,5 +1,6 @@
 // The disturber sweep on a short run: track20 at 320x240, 0 % and 25 % disturber coverage, filter off and
-// on, and the slip scenario (about 40 s in a RelWithDebInfo build on the 2-core VM).
+// on, and the slip scenario (about 40 s in a RelWithDebInfo build on the 2-core VM); and the issue's 40 %
+// and 60 % targets at 640x480 (about 30 s of CPU more).
 #include <gtest/gtest.h>
 
 #include "sweep_run.hpp"
@@ -69,9 +70,29 @@ TEST(SlipRegression, SpinningWheelsOnAStuckVehicleAreFlaggedWithoutFalseAlarmsAn
   EXPECT_LE(on.end_drift_percent, 2 * cell->off.end_drift_percent + 0.1);
 }
 
-// The issue's targets at 25 % coverage. They are not met yet (see the sweep report): the gate misses
-// disturbers that move slowly enough to sit inside the odometry's slack, and the drift stays far above
-// 1.5 x the clean run. Run with --gtest_also_run_disabled_tests to measure.
+// The issue's targets where they are met, at the sweep's full size (640x480): filter on at 60 % coverage,
+// no failed frame (steps where vision finds no pose are carried by the odometry and counted as bridged,
+// which the sweep reports apart); at 40 % the filter keeps the drift far below vision alone's.
+TEST(SweepIssueTargets, FilterOnNeverFailsAt60PercentAndBeatsVisionOnlyAt40Percent) {
+  for (const double coverage : {0.40, 0.60}) {
+    const RunOptions options{.scenario = ravon::mocks::sim::Scenario::kTrack20,
+                             .seed = 1,
+                             .coverage = coverage,
+                             .width = 640,
+                             .height = 480,
+                             .overlay_dir = {}};
+    auto cell = ravon::sweep::run_cell(options);
+    ASSERT_TRUE(cell) << cell.error().message;
+    EXPECT_EQ(cell->on.failures, 0) << "coverage " << coverage;
+    EXPECT_LT(cell->on.end_drift_percent, 0.5 * cell->off.end_drift_percent) << "coverage " << coverage;
+    EXPECT_GE(cell->on.precision(), 0.90) << "coverage " << coverage;
+  }
+}
+
+// Not met yet (see the sweep report): wrong-flow recall at 25 % stays near 0.89 (disturbers that move
+// slowly enough to sit inside the tight gate), and the 25 % and 40 % drift stay above 1.5 x the clean run's
+// (at 40 % also above 1 %).
+// Run with --gtest_also_run_disabled_tests to measure.
 TEST_F(SweepRegression, DISABLED_IssueTargetsAt25PercentCoverage) {
   EXPECT_GE(disturbed_->on.recall(), 0.95);
   EXPECT_GE(disturbed_->on.precision(), 0.90);

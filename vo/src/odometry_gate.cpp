@@ -237,7 +237,10 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
 
 std::optional<Eigen::Isometry3d> OdometryGate::overrule(const Eigen::Isometry3d* estimated) const {
   if (!outcome_.prior_trusted) return std::nullopt;
-  if (estimated != nullptr && mahalanobis2(*estimated, prior_) <= params_.max_refine_mahalanobis2) {
+  if (estimated == nullptr) return ego_motion_;
+  // Only a motion that vision and odometry agreed on may overrule vision: the odometry alone can be
+  // wrong by less than the distrust can see (a slipping wheel).
+  if (!outcome_.refined || mahalanobis2(*estimated, prior_) <= params_.max_refine_mahalanobis2) {
     return std::nullopt;
   }
   return ego_motion_;

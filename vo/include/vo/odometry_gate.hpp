@@ -7,11 +7,12 @@
 //    variance that the prior's covariance (which grows with the odometry's own covariance and the sample's
 //    age, see camera_prior) and the landmark's depth uncertainty put on the predicted position, plus the
 //    tracking noise.
-// 2. Odometry-anchored refinement: among the coarse gate's consistent tracks, the 3-point motion with the
-//    most support that the odometry's uncertainty allows is refined on its support, so a disturber can
-//    never pull it far, and if it stays within the prior's uncertainty every track is gated
-//    again around it with only the tracking and depth noise. Planar odometry cannot see the pitch and roll
-//    of rough ground; this pass removes that slack from the gate.
+// 2. Odometry-anchored refinement: the coarse gate's tracks can hold the static world and disturbers slow
+//    enough to fit the odometry's slack, each a rigid motion. They are peeled off one by one (the best
+//    supported 3-point motion the prior allows, among the tracks left), and the one most probable under the
+//    prior, log(support) - m2/2, is refined on its support; if it stays within the prior's uncertainty every
+//    track is gated again around it with only the tracking and depth noise. Planar odometry cannot see the
+//    pitch and roll of rough ground; this pass removes that slack from the gate.
 // 3. Distrust: when pass 2 cannot confirm the odometry (the coarse gate accepted too few tracks, or their
 //    motion lies outside the odometry's uncertainty), a vision-only preemptive RANSAC looks for the motion
 //    most tracks agree on. If that consensus is large, spread over the image, at least
@@ -42,9 +43,7 @@ struct GateParams {
   bool refine = true;
   int min_refine_tracks = 12;
   int refine_passes = 3;
-  // Pass 2 starts from the 3-point hypothesis (closed form, from the coarse gate's tracks) with the most
-  // support among those the odometry's uncertainty allows, so a disturber inside the coarse gate cannot
-  // pull the start.
+  // Pass 2's 3-point hypotheses (closed form, from the coarse gate's tracks) per peeled motion.
   int hypotheses = 200;
   double hypothesis_inlier_px = 2.0;
   std::uint64_t seed = 7;
@@ -77,10 +76,11 @@ class OdometryGate : public TrackFilter {
   void classify(std::span<const Correspondence> correspondences, const MotionPrior& prior,
                 const StereoGeometry& geometry, std::span<TrackClass> verdicts) override;
   bool prior_trusted() const override { return outcome_.prior_trusted; }
-  // With a trusted prior, the pose estimated on the consistent tracks must lie within the prior's
-  // uncertainty (max_refine_mahalanobis2). One outside it rests on disturbers that slipped through, or on
-  // too few tracks to fix the motion; so does none at all. Then the motion that pass 2 confirmed, or else
-  // the odometry's own, carries the step.
+  // With a trusted prior: where vision found no pose, the motion pass 2 confirmed, or else the odometry's
+  // own, carries the step. Where pass 2 confirmed a motion, the pose estimated on the consistent tracks
+  // must lie within the prior's uncertainty (max_refine_mahalanobis2); one outside it rests on disturbers
+  // that slipped through or on too few tracks, and the confirmed motion replaces it. The odometry alone
+  // never replaces a vision pose: a slipping wheel can be wrong by less than the distrust sees.
   std::optional<Eigen::Isometry3d> overrule(const Eigen::Isometry3d* estimated) const override;
   const GateOutcome& outcome() const { return outcome_; }
   const GateParams& params() const { return params_; }
