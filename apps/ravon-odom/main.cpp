@@ -12,8 +12,7 @@
 
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/can/socketcan_bus.hpp"
-#include "mocks/can/scripted_can_bus.hpp"
-#include "mocks/recording/recording_reader.hpp"
+#include "mocks/can/playback_bus.hpp"
 #include "odometry_monitor.hpp"
 
 namespace {
@@ -27,17 +26,6 @@ hal::HostTime wall_now() {
   timespec now{};
   clock_gettime(CLOCK_REALTIME, &now);
   return {.ns = static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec};
-}
-
-hal::Result<std::unique_ptr<hal::CanBus>> recording_bus(const std::string& path) {
-  auto reader = mocks::recording::RecordingReader::open(path);
-  if (!reader) return tl::unexpected(reader.error());
-  auto frames = reader->can_frames();
-  if (!frames) return tl::unexpected(frames.error());
-  auto bus = std::make_unique<mocks::can::ScriptedCanBus>(frames->size() + 1);
-  bus->push_burst(*frames);
-  bus->finish();
-  return bus;
 }
 
 }  // namespace
@@ -96,7 +84,7 @@ int main(int argc, char** argv) {
     bus = std::make_unique<drivers::can::SlcanBus>(
         drivers::can::SlcanConfig{.device = slcan_device, .bitrate = bitrate});
   } else {
-    auto replay = recording_bus(recording);
+    auto replay = mocks::can::recording_bus(recording);
     if (!replay) {
       spdlog::error("recording {}: {}", recording, replay.error().message);
       return 2;

@@ -5,6 +5,7 @@
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/can/socketcan_bus.hpp"
 #include "mocks/can/dsp_emitter.hpp"
+#include "mocks/can/playback_bus.hpp"
 #include "mocks/can/scripted_can_bus.hpp"
 #include "mocks/recording/recording_reader.hpp"
 
@@ -33,10 +34,7 @@ hal::Result<std::unique_ptr<CanSource>> replay_source(std::span<const hal::CanFr
                                                       const drivers::can::WheelGeometry& geometry,
                                                       const timesync::ClockMapperConfig& clock,
                                                       const drivers::can::DspDecoderConfig& decoder) {
-  auto bus = std::make_unique<mocks::can::ScriptedCanBus>(frames.size() + 1);
-  bus->push_burst(frames);
-  bus->finish();
-  return CanSource::create(std::move(bus), geometry, clock, decoder);
+  return CanSource::create(mocks::can::playback_bus(frames), geometry, clock, decoder);
 }
 
 hal::Result<std::unique_ptr<CanSource>> sim_dsp_source(std::span<const hal::WheelSample> samples,

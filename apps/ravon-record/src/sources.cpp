@@ -8,6 +8,7 @@
 #include "drivers/can/socketcan_bus.hpp"
 #include "fake_stereo/synthetic_stereo_source.hpp"
 #include "mocks/can/dsp_emitter.hpp"
+#include "mocks/can/playback_bus.hpp"
 #include "mocks/can/scripted_can_bus.hpp"
 #include "mocks/can/sim_wheel_geometry.hpp"
 #include "mocks/dataset/euroc.hpp"
@@ -32,14 +33,9 @@ hal::Result<mocks::dataset::AslCameraSensor> read_asl_sensor(const fs::path& fil
 
 // A recording's (or any file's) CAN frames on a mock bus, played as fast as they are read.
 hal::Result<std::unique_ptr<hal::CanBus>> replay_bus(const fs::path& recording) {
-  auto reader = mocks::recording::RecordingReader::open(recording);
-  if (!reader) return tl::unexpected(reader.error());
-  auto frames = reader->can_frames();
-  if (!frames) return tl::unexpected(frames.error());
-  auto bus = std::make_unique<mocks::can::ScriptedCanBus>(frames->size() + 1);
-  bus->push_burst(*frames);
-  bus->finish();
-  return std::unique_ptr<hal::CanBus>(std::move(bus));
+  auto bus = mocks::can::recording_bus(recording);
+  if (!bus) return tl::unexpected(bus.error());
+  return std::unique_ptr<hal::CanBus>(std::move(*bus));
 }
 
 // The simulated DSP's frames for every wheel sample of the drive, on a mock bus.
