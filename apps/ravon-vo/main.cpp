@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <opencv2/core/utility.hpp>
+#include <optional>
 #include <string>
 
 #include "outputs.hpp"
@@ -55,6 +56,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   app.add_option("--max-frames", max_frames, "stop after this many frames (0: all)");
+  std::optional<std::string> dds_odometry;
+  app.add_option("--odometry-dds", dds_odometry,
+                 "take the wheel odometry from this ROS 2 topic over DDS (e.g. /odom, as ravon-odom-node "
+                 "publishes it) instead of the rig's CAN side");
   CLI11_PARSE(app, argc, argv);
   cv::setNumThreads(threads);
   pipeline::install_stop_handlers();
@@ -83,7 +88,7 @@ int main(int argc, char** argv) {
     rig = apps::simulated_rig(world);
   }
 
-  auto setup = apps::open_rig(rig);
+  auto setup = apps::open_rig(rig, dds_odometry);
   if (!setup) {
     spdlog::error("{}", setup.error().message);
     return 1;
@@ -91,7 +96,9 @@ int main(int argc, char** argv) {
   apps::FrameSource& frames = *setup->frames;
   spdlog::info("{}: {}, odometry {}", frames.description(),
                frames.live() ? std::string("live") : std::to_string(frames.frame_count()) + " frames",
-               setup->feed ? rig::to_string(rig.can.backend) : "none");
+               dds_odometry  ? "DDS " + *dds_odometry
+               : setup->feed ? rig::to_string(rig.can.backend)
+                             : "none");
 
   const bool display = std::getenv("DISPLAY") != nullptr && !no_window;
   apps::OutputOptions output;

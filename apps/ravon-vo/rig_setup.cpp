@@ -62,7 +62,7 @@ rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& fo
   return rig;
 }
 
-hal::Result<Setup> open_rig(const rig::RigConfig& rig) {
+hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::string>& dds_odometry_topic) {
   Setup setup;
   RunOptions& options = setup.options;
   options.camera_clock = rig.time.camera_clock;
@@ -86,6 +86,22 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig) {
   setup.vehicle_from_camera = probe->vehicle_from_camera();
   options.calibration = calibration;
 
+  if (dds_odometry_topic) {
+    auto participant = drivers::dds::Participant::create();
+    if (!participant) return tl::unexpected(participant.error());
+    setup.participant.emplace(std::move(*participant));
+    drivers::dds::OdometrySubscriberConfig subscription;
+    subscription.topic = *dds_odometry_topic;
+    // Best-effort keep-last can lose samples unseen when this host stalls; the history bridges holes as
+    // long as the gap detector's stamp-jump limit, so that both call the same holes gaps.
+    odometry_input::FeedConfig feed_config;
+    feed_config.history.max_gap_ns = subscription.gaps.stamp_jump_limit_ns;
+    auto feed = odometry_input::OdometryFeed::subscribe(*setup.participant, subscription, feed_config);
+    if (!feed) return tl::unexpected(feed.error());
+    setup.feed = std::move(*feed);
+    setup.priors.emplace(setup.feed.get(), setup.vehicle_from_camera, odometry_input::prior_config_of(rig));
+    return setup;
+  }
   if (rig.can.backend == rig::CanBackend::kNone) return setup;
   auto odometry = odometry_input::make_rig_source(rig, setup.frames->simulated_wheels());
   if (!odometry) return tl::unexpected(odometry.error());

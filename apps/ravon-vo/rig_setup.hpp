@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
+#include "drivers/dds/participant.hpp"
 #include "frame_source.hpp"
 #include "hal/result.hpp"
 #include "odometry_input/odometry_feed.hpp"
@@ -16,6 +18,7 @@
 namespace ravon::apps {
 
 struct Setup {
+  std::optional<drivers::dds::Participant> participant;  // DDS odometry only; outlives the feed
   std::unique_ptr<FrameSource> frames;
   std::unique_ptr<odometry_input::OdometryFeed> feed;  // null: no odometry
   std::optional<odometry_input::PriorBuilder> priors;
@@ -28,7 +31,9 @@ rig::RigConfig simulated_rig(const mocks::sim::SimConfig& sim);
 // A KITTI or ASL folder, vision only.
 rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder);
 
-// Opens the source and starts the odometry feed.
-hal::Result<Setup> open_rig(const rig::RigConfig& rig);
+// Opens the source and starts the odometry feed: from the rig's CAN side, or, when `dds_odometry_topic`
+// is given, from that ROS 2 odometry topic over DDS (another computer's ravon-odom-node) instead.
+hal::Result<Setup> open_rig(const rig::RigConfig& rig,
+                            const std::optional<std::string>& dds_odometry_topic = std::nullopt);
 
 }  // namespace ravon::apps

@@ -18,3 +18,10 @@ target_include_directories(ravon_vo_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/te
 add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo)
 target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
+
+# ravon-vo with its odometry from ravon-odom-node over DDS on loopback, against the in-process run.
+ravon_add_test(ravon_vo_dds_odometry_tests SOURCES ravon_vo_dds_odometry_test.cpp LINKS ravon::hal
+  LABELS threaded slow)
+add_dependencies(ravon_vo_dds_odometry_tests ravon-vo ravon-odom-node)
+target_compile_definitions(ravon_vo_dds_odometry_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
+  RAVON_ODOM_NODE_BINARY="$<TARGET_FILE:ravon-odom-node>")
