@@ -36,7 +36,9 @@ function(ravon_add_test name)
   ravon_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LINKS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE RAVON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if("threaded" IN_LIST ARG_LABELS)
+  # TSan runs the threaded parts' own tests; the slow end-to-end runs (VO over whole drives) stay in the
+  # normal and ASan builds, where they take a minute rather than a quarter of an hour.
+  if("threaded" IN_LIST ARG_LABELS AND NOT "slow" IN_LIST ARG_LABELS)
     set_property(GLOBAL APPEND PROPERTY RAVON_THREADED_TESTS ${name})
   endif()
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS
