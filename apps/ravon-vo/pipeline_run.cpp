@@ -29,9 +29,8 @@ struct Item {
   std::optional<SourceFrame> frame;  // empty: the cameras sent nothing in the receive timeout
   std::int64_t ingest_ns = 0;        // steady clock at the driver
   std::int64_t t_ns = 0;             // after the time stage: the exposure on system time
-  bool clock_step = false;
+  bool clock_step = false;           // the camera clock's mapping epoch began with a system clock step
   std::uint32_t epoch = 0;
-  odometry_input::FramePrior prior;  // after the pairing stage
 };
 
 // The report's numbers without the per-track list (which stays with the vo, reused frame to frame).
@@ -146,6 +145,7 @@ class Run {
     timesync::SystemClockStepDetector detector(
         options_.clock_step_threshold_ns,
         options_.step_signal != nullptr ? options_.step_signal : &own_step_signal_);
+    std::optional<std::uint32_t> step_epoch;
     pipeline::run_transform(raw_, mapped_, [&](Item& item) -> std::optional<Item> {
       if (live_) detector.check();
       if (!item.frame) {
@@ -157,7 +157,8 @@ class Run {
       hal::Stamps& stamps = item.frame->stereo.left.stamps;
       if (auto mapped = mapper.stamp(stamps)) {
         item.t_ns = mapped->system.ns;
-        item.clock_step = mapped->has(timesync::MapFlag::kClockStep);
+        if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
+        item.clock_step = step_epoch == mapped->epoch;
         item.epoch = mapped->epoch;
         item.frame->stereo.right.stamps.system = mapped->system;
       }
@@ -165,27 +166,29 @@ class Run {
     });
   }
 
+  // Holds each frame until the odometry has reached its time (or the wait ran out). The prior itself is
+  // built by the vo stage from the frame it processed last, since the queue in between may drop frames.
   void pair() {
-    std::optional<hal::SystemTime> previous;
-    std::uint32_t previous_epoch = 0;
     pipeline::run_transform(mapped_, paired_, [&](Item& item) -> std::optional<Item> {
-      const hal::SystemTime now{item.t_ns};
-      if (priors_ != nullptr) {
-        if (feed_ != nullptr) {
-          feed_->wait_for(now, live_ ? options_.odometry_wait : std::chrono::milliseconds(5000));
-        }
-        item.prior = priors_->build(previous, now);
-        // The frames on both sides of a re-anchoring are on different mappings: no delta across it.
-        if (previous && item.epoch != previous_epoch && !item.prior.vision_only()) {
-          item.prior = {};
-          item.prior.reason = odometry_input::NoPrior::kGap;
-          item.prior.gap_cause = "camera clock re-anchored";
-        }
+      if (priors_ != nullptr && feed_ != nullptr) {
+        feed_->wait_for(hal::SystemTime{item.t_ns},
+                        live_ ? options_.odometry_wait : std::chrono::milliseconds(5000));
       }
-      previous = now;
-      previous_epoch = item.epoch;
       return std::move(item);
     });
+  }
+
+  odometry_input::FramePrior prior_for(std::optional<hal::SystemTime> previous, hal::SystemTime now,
+                                       bool reanchored) const {
+    if (priors_ == nullptr) return {};
+    odometry_input::FramePrior prior = priors_->build(previous, now);
+    // The frames on both sides of a re-anchoring are on different mappings: no delta across it.
+    if (reanchored && !prior.vision_only()) {
+      prior = {};
+      prior.reason = odometry_input::NoPrior::kGap;
+      prior.gap_cause = "camera clock re-anchored";
+    }
+    return prior;
   }
 
   void run_vo(vo::StereoOdometry first) {
@@ -197,14 +200,20 @@ class Run {
     const Eigen::Isometry3d camera_from_vehicle = vehicle_from_camera.inverse();
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     bool first_frame = true, after_gap = false;
+    std::optional<hal::SystemTime> previous;
+    std::uint32_t previous_epoch = 0;
     while (auto item = paired_.pop()) {
       PoseRecord record;
       record.index = item->index;
       record.t_ns = item->t_ns;
-      record.clock_step = item->clock_step;
+      // The frame that began a new mapping epoch may have been dropped on the way: the epoch tells it.
+      const bool reanchored = previous && item->epoch != previous_epoch;
+      record.clock_step = reanchored && item->clock_step;
       record.clock_epoch = item->epoch;
-      record.odometry = item->prior;
-      const vo::MotionPrior* prior = item->prior.prior ? &*item->prior.prior : nullptr;
+      record.odometry = prior_for(previous, hal::SystemTime{item->t_ns}, reanchored);
+      previous = hal::SystemTime{item->t_ns};
+      previous_epoch = item->epoch;
+      const vo::MotionPrior* prior = record.odometry.prior ? &*record.odometry.prior : nullptr;
       Eigen::Isometry3d delta = prior != nullptr ? prior->camera_delta : Eigen::Isometry3d::Identity();
       if (!item->frame) {
         record.camera_lost = true;

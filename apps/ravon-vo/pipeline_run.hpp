@@ -63,7 +63,7 @@ struct PoseRecord {
   std::uint64_t device_ticks = 0;  // the left camera's own stamp (0 when camera_lost)
   bool camera_lost = false;        // no images: the pose is the odometry's
   bool vo_restarted = false;       // the first frame after a camera gap: the VO started again
-  bool clock_step = false;         // the camera clock mapper re-anchored at this frame
+  bool clock_step = false;  // the first frame processed after a system clock step re-anchored the mapper
   std::uint32_t clock_epoch = 0;
   odometry_input::FramePrior odometry;  // the prior built for this frame (or why there is none)
   bool vo_ok = false;

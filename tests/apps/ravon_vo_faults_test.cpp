@@ -192,8 +192,10 @@ TEST_P(ClockStep, IsDetectedReanchoredAndThePoseDoesNotJump) {
   const auto step =
       std::find_if(run.records.begin(), run.records.end(), [](const PoseRecord& r) { return r.clock_step; });
   ASSERT_NE(step, run.records.end()) << "the camera clock mapper did not re-anchor";
+  ASSERT_NE(step, run.records.begin());
   EXPECT_GE(run.true_of(*step), faults.clock_step_at_ns);
-  EXPECT_LT(run.true_of(*step), faults.clock_step_at_ns + 300'000'000) << "re-anchored late";
+  // The first frame processed after the step carries it (a slow vo stage may have dropped those between).
+  EXPECT_LT(run.true_of(*(step - 1)), faults.clock_step_at_ns) << "re-anchored late";
   EXPECT_TRUE(step->odometry.vision_only()) << "no odometry delta across the step";
   EXPECT_GT(step->clock_epoch, run.records.front().clock_epoch);
   // The mapped times follow the stepped clock from the step on.
