@@ -7,8 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 
@@ -89,7 +91,13 @@ TEST(RavonRecord, StopsCleanlyOnSigtermWithEveryWrittenPairReadable) {
   Program record({RAVON_RECORD, "--synthetic", "--width", "320", "--height", "240", "--fps", "30", "--frames",
                   "100000", "-o", root.string()},
                  temp.path() / "record.log");
-  std::this_thread::sleep_for(1500ms);
+  // Stop it once it has written some pairs (a sanitizer build starts slowly), well before its end.
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  const auto rows = [&] {
+    std::ifstream csv(root / "cam0" / "data.csv");
+    return std::count(std::istreambuf_iterator<char>(csv), std::istreambuf_iterator<char>(), '\n');
+  };
+  while (rows() < 12 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(50ms);
   record.signal(SIGTERM);
   const int status = record.wait(30s);
   const std::string output = record.output();
