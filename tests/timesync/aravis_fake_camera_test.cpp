@@ -88,8 +88,11 @@ TEST(AravisFakeCameraStamps, MapOntoSystemTime) {
     mapped_offsets.push_back(f.mapped_ns - f.device_ns);
     arrival_offsets.push_back(f.arrival_ns - f.device_ns);
   }
-  EXPECT_LT(spread(mapped_offsets), 500'000) << "arrival scatter " << spread(arrival_offsets) << " ns";
-  EXPECT_LT(spread(mapped_offsets), spread(arrival_offsets) / 2);
+  // Relative to the arrivals' scatter, which a loaded or sanitised run widens: a fixed bound flaked in CI
+  // (0.60 ms mapped against 1.72 ms of arrival scatter). Below 0.25 ms there is too little to halve.
+  const std::int64_t arrival_scatter = spread(arrival_offsets);
+  EXPECT_LT(spread(mapped_offsets), std::max<std::int64_t>(arrival_scatter / 2, 250'000))
+      << "arrival scatter " << arrival_scatter << " ns";
 }
 
 }  // namespace
