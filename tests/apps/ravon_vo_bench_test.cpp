@@ -79,7 +79,14 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
   std::getline(csv, header);
   std::vector<std::size_t> index;
   std::vector<Eigen::Isometry3d> estimate;
+  std::size_t camera_lost_rows = 0;
   while (std::getline(csv, row) && std::getline(tum, pose_line)) {
+    // A loaded machine can starve the receiver past its frame timeout: that row is the honest report of
+    // it, an odometry-only pose at the time the loss was seen, and belongs to no simulated frame.
+    if (row.find("\"camera lost\"") != std::string::npos) {
+      ++camera_lost_rows;
+      continue;
+    }
     const auto stamp = library->frame_for_stamp(std::stoull(split(row, ',').back()));
     ASSERT_TRUE(stamp) << "a pose whose stamp is no simulated frame: " << row;
     const std::vector<std::string> p = split(pose_line, ' ');
@@ -100,7 +107,8 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
     if (to - from > best_length) best_from = from, best_length = to - from;
     from = to;
   }
-  ASSERT_GE(best_length, 60u) << "too few consecutive frames to score";
+  ASSERT_GE(best_length, 60u) << "too few consecutive frames to score (" << camera_lost_rows
+                              << " rows reported the cameras lost)";
   eval::Trajectory est, truth;
   const Eigen::Isometry3d origin = estimate[best_from].inverse();
   for (std::size_t i = best_from; i < best_from + best_length; ++i) {
