@@ -29,6 +29,7 @@ find_package(PkgConfig REQUIRED)
 enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
+ravon_add_precompiled_headers()
 
 add_subdirectory(hal)
 add_subdirectory(timesync)

@@ -1,12 +1,20 @@
+include(RavonPrecompiledHeaders)
+
 # Common compile settings for every ravon target: warnings (as errors unless RAVON_WERROR=OFF).
 function(ravon_target_defaults target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
     -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
     -Wformat=2 -Wimplicit-fallthrough)
+  # GCC 12 reports std::string's inlined copies as overruns (GCC bugs 105329, 105651, fixed in 13); a
+  # real overrun is ASan's to find, in the asan preset.
+  target_compile_options(${target} PRIVATE
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-array-bounds
+    -Wno-stringop-overflow -Wno-stringop-overread -Wno-restrict>)
   if(RAVON_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  ravon_use_precompiled_headers(${target})
 endfunction()
 
 # A library of one layer: ravon_add_library(NAME hal SOURCES ... [INTERFACE]) creates ravon_hal and ravon::hal,

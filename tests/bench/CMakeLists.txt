@@ -1,5 +1,9 @@
 # Google Benchmark programs: built with the project, run by hand (speed is measured, not asserted in ctest).
 # Add one line per program: ravon_add_benchmark(NAME SOURCES a_bench.cpp LINKS ravon::vo)
+# Timings under a sanitizer mean nothing: the sanitizer presets do not build them.
+if(NOT RAVON_SANITIZE STREQUAL "")
+  return()
+endif()
 find_package(benchmark REQUIRED)
 
 function(ravon_add_benchmark name)
