@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ravon::clock_eval {
 
@@ -67,7 +68,7 @@ hal::Result<StreamScore> score_stream(const ClockStream& stream, const timesync:
     auto mapped = mapper->update(s.device, s.arrival);
     if (!mapped) {
       ++score.errors_returned;
-      abs_error_us[i] = INFINITY;
+      abs_error_us[i] = std::numeric_limits<double>::infinity();
       continue;
     }
     const double error_us = static_cast<double>(mapped->system.ns - s.true_ns) * 1e-3;

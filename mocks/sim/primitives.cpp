@@ -20,7 +20,7 @@ float lerp(float a, float b, double t) {
 
 Mesh placed(Mesh mesh, const Eigen::Isometry3d& pose) {
   for (Vertex& v : mesh.vertices) {
-    const Eigen::Vector3d p = pose * Eigen::Vector3d(v.x, v.y, v.z);
+    const Eigen::Vector3d p = pose * Eigen::Vector3f(v.x, v.y, v.z).cast<double>();
     v.x = static_cast<float>(p.x());
     v.y = static_cast<float>(p.y());
     v.z = static_cast<float>(p.z());

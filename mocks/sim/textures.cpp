@@ -68,8 +68,10 @@ void add_blobs(Canvas& canvas, const NoiseStyle& style, Rng& rng) {
   for (int i = 0; i < count; ++i) {
     const float cx = static_cast<float>(rng.uniform(0, canvas.size));
     const float cy = static_cast<float>(rng.uniform(0, canvas.size));
-    const float radius = static_cast<float>(rng.uniform(style.blob_min_radius, style.blob_max_radius));
-    const float delta = static_cast<float>(rng.uniform(-style.blob_strength, style.blob_strength));
+    const float radius = static_cast<float>(
+        rng.uniform(static_cast<double>(style.blob_min_radius), static_cast<double>(style.blob_max_radius)));
+    const float delta = static_cast<float>(
+        rng.uniform(-static_cast<double>(style.blob_strength), static_cast<double>(style.blob_strength)));
     const float rx = radius * style.stretch;
     const int x0 = static_cast<int>(std::floor(cx - rx));
     const int x1 = static_cast<int>(std::ceil(cx + rx));

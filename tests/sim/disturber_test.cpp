@@ -115,7 +115,7 @@ TEST(SimFlowTruth, PredictedMotionAgreesWithTheNextFramesDepth) {
                       (previous->truth.disturbers[d].world_from_object.inverse() * world_point);
       }
       const double predicted_z = (current->truth.world_from_left.inverse() * world_point).z();
-      const double seen_z = current->truth.depth_m.at<float>(pv, pu);
+      const double seen_z = static_cast<double>(current->truth.depth_m.at<float>(pv, pu));
       if (!std::isfinite(seen_z)) continue;  // moved onto the sky: occluded nothing, nothing to compare
       (motion->object_id == 0 ? static_errors : moving_errors)
           .push_back(std::abs(seen_z - predicted_z) / seen_z);

@@ -106,14 +106,14 @@ TEST(SimWorld, StereoDisparityMatchesDepthBuffer) {
   std::vector<double> errors;
   for (int v = 10; v < left.rows - 10; v += 2) {
     for (int u = 40; u < left.cols - 10; u += 2) {
-      const double z = depth.at<float>(v, u);
+      const double z = static_cast<double>(depth.at<float>(v, u));
       if (!std::isfinite(z)) continue;
       // Textured, and on one surface across the block (no depth edge).
       double low = z, high = z;
       for (int dy = -4; dy <= 4; ++dy)
         for (int dx = -4; dx <= 4; ++dx) {
-          low = std::min<double>(low, depth.at<float>(v + dy, u + dx));
-          high = std::max<double>(high, depth.at<float>(v + dy, u + dx));
+          low = std::min(low, static_cast<double>(depth.at<float>(v + dy, u + dx)));
+          high = std::max(high, static_cast<double>(depth.at<float>(v + dy, u + dx)));
         }
       if (high - low > 0.05 * z || std::abs(gx.at<float>(v, u)) + std::abs(gy.at<float>(v, u)) < 40) continue;
       const double expected = config.rig.fx * config.rig.baseline_m / z;
@@ -149,11 +149,11 @@ TEST(SimWorld, DistortedImagesRectifyBackToThePinholeView) {
   // Truth is in the pinhole view (rendered on a larger canvas, so equal up to rasterisation round-off).
   cv::Mat pinhole_depth = pinhole->truth.depth_m.clone();
   cv::Mat distorted_depth = distorted->truth.depth_m.clone();
-  pinhole_depth.setTo(0, pinhole_depth > 1e30f);  // sky
-  distorted_depth.setTo(0, distorted_depth > 1e30f);
+  pinhole_depth.setTo(0, pinhole_depth > 1e30);  // sky
+  distorted_depth.setTo(0, distorted_depth > 1e30);
   cv::Mat depth_difference;
   cv::absdiff(pinhole_depth, distorted_depth, depth_difference);
-  EXPECT_GT(cv::countNonZero(depth_difference <= 0.01f * pinhole_depth), 0.99 * 320 * 240);
+  EXPECT_GT(cv::countNonZero(depth_difference <= 0.01 * pinhole_depth), 0.99 * 320 * 240);
 
   const hal::CameraIntrinsics& k = calibration.left;
   const cv::Matx33d camera(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);

@@ -31,7 +31,7 @@ TEST(StereoMatcher, GivesTheKnownDisparityOfASimulatedScene) {
   const double far_d = g.focal_baseline() / scene.far_z, near_d = g.focal_baseline() / scene.near_z;
   int matched = 0, checked = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const double x = points[i].x, y = points[i].y;
+    const double x = static_cast<double>(points[i].x), y = static_cast<double>(points[i].y);
     const bool upper = y < g.height / 2.0;
     // Windows that straddle the seam between the planes, or reach the border, see two disparities.
     if (std::abs(y - g.height / 2.0) < 12 || x < 15 + near_d || x > g.width - 15) continue;

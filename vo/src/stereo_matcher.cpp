@@ -37,9 +37,10 @@ void StereoMatcher::match(const ImagePyramid& left, const ImagePyramid& right,
   const double lr2 = params_.left_right_px * params_.left_right_px;
   observations.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const StereoObservation obs{left_points[i].x, left_points[i].y, right_[i].x};
+    const StereoObservation obs{static_cast<double>(left_points[i].x), static_cast<double>(left_points[i].y),
+                                static_cast<double>(right_[i].x)};
     observations[i] = obs;
-    const double dy = right_[i].y - left_points[i].y;
+    const double dy = static_cast<double>(right_[i].y - left_points[i].y);
     const double disparity = obs.u_left - obs.u_right + geometry_.disparity_shift + disparity_offset;
     const cv::Point2f back = back_[i] - left_points[i];
     bool good = ok[i] && back_ok_[i] && std::abs(dy) <= params_.max_dy_px &&
