@@ -37,7 +37,8 @@ std::vector<bool> disturb(std::vector<Correspondence>& tracks, const StereoGeome
   std::uniform_real_distribution<double> shift(3, 15), sign(-1, 1);
   std::vector<bool> outlier(tracks.size(), false);
   for (std::size_t k = 0; k < tracks.size(); k += 4) {
-    const double du = shift(rng) * (sign(rng) < 0 ? -1 : 1);
+    const double magnitude = shift(rng);  // drawn first, in its own statement (operands are unsequenced)
+    const double du = sign(rng) < 0 ? -magnitude : magnitude;
     tracks[k].current.u_left += du;
     tracks[k].current.u_right += du;
     tracks[k].current_point = g.triangulate(tracks[k].current, 0);

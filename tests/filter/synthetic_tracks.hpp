@@ -48,8 +48,12 @@ inline std::vector<Correspondence> static_scene(const StereoGeometry& g, const E
   std::uniform_real_distribution<double> u(20, g.width - 20), v(20, g.height - 20), z(4, 40);
   std::vector<Correspondence> out;
   while (static_cast<int>(out.size()) < count) {
+    // One draw per statement: the order of evaluation of function arguments is unspecified (gcc and
+    // clang differ), and the data must not depend on the compiler.
     const double depth = z(rng);
-    const Eigen::Vector3d p((u(rng) - g.cx) * depth / g.fx, (v(rng) - g.cy) * depth / g.fy, depth);
+    const double pv = v(rng);
+    const double pu = u(rng);
+    const Eigen::Vector3d p((pu - g.cx) * depth / g.fx, (pv - g.cy) * depth / g.fy, depth);
     const Eigen::Vector3d q = motion * p;
     if (q.z() < 1) continue;
     const StereoObservation o = g.project(q, 0);

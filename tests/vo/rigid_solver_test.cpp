@@ -14,7 +14,14 @@ std::vector<Eigen::Vector3d> random_points(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> d(-10, 10);
   std::vector<Eigen::Vector3d> p;
-  for (int i = 0; i < n; ++i) p.emplace_back(d(rng), d(rng), d(rng) + 15);
+  // One draw per statement: the order of evaluation of function arguments is unspecified (gcc and clang
+  // differ), and the data must not depend on the compiler.
+  for (int i = 0; i < n; ++i) {
+    const double z = d(rng) + 15;
+    const double y = d(rng);
+    const double x = d(rng);
+    p.emplace_back(x, y, z);
+  }
   return p;
 }
 
@@ -36,7 +43,12 @@ TEST(RigidSolver, StaysWithinBoundsUnderNoise) {
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0, 0.01);
   std::vector<Eigen::Vector3d> to;
-  for (const auto& p : from) to.push_back(truth * p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+  for (const auto& p : from) {
+    const double nz = noise(rng);
+    const double ny = noise(rng);
+    const double nx = noise(rng);
+    to.push_back(truth * p + Eigen::Vector3d(nx, ny, nz));
+  }
   Eigen::Isometry3d estimate;
   ASSERT_TRUE(solve_rigid(from, to, {}, estimate));
   // 1 cm noise on 200 points spread over 20 m: the error is a few mm and a few hundredths of a degree.

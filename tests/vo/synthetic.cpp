@@ -70,12 +70,18 @@ std::vector<Correspondence> make_correspondences(const StereoGeometry& g, const 
   std::normal_distribution<double> noise(0, noise_px);
   std::vector<Correspondence> out;
   while (static_cast<int>(out.size()) < count) {
+    // One draw per statement: the order of evaluation of function arguments is unspecified (gcc and
+    // clang differ), and the data must not depend on the compiler.
     const double z = depth(rng);
-    const Eigen::Vector3d p((u(rng) - g.cx) * z / g.fx, (v(rng) - g.cy) * z / g.fy, z);
+    const double pv = v(rng);
+    const double pu = u(rng);
+    const Eigen::Vector3d p((pu - g.cx) * z / g.fx, (pv - g.cy) * z / g.fy, z);
     Eigen::Vector3d q = motion * p;
     if (unit(rng) < outlier_fraction) {
       const double zq = depth(rng);
-      q = Eigen::Vector3d((u(rng) - g.cx) * zq / g.fx, (v(rng) - g.cy) * zq / g.fy, zq);
+      const double qv = v(rng);
+      const double qu = u(rng);
+      q = Eigen::Vector3d((qu - g.cx) * zq / g.fx, (qv - g.cy) * zq / g.fy, zq);
     }
     if (q.z() <= 0) continue;
     Correspondence c;
