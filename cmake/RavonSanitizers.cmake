@@ -9,12 +9,9 @@ elseif(NOT RAVON_SANITIZE STREQUAL "")
   message(FATAL_ERROR "RAVON_SANITIZE must be empty, 'address' or 'thread', not '${RAVON_SANITIZE}'")
 endif()
 
-# The fuzz preset: clang's libFuzzer instrumentation with ASan+UBSan on all code; fuzz targets add -fsanitize=fuzzer.
-option(RAVON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-if(RAVON_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "RAVON_FUZZ=ON needs clang (cmake --preset fuzz)")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+# RAVON_FUZZ=ON (the asan preset): the fuzz targets link libFuzzer instead of the corpus replayer, and the
+# parser libraries they link get libFuzzer's coverage instrumentation (tests/fuzz/CMakeLists.txt).
+option(RAVON_FUZZ "Build the libFuzzer targets (needs clang and RAVON_SANITIZE=address)" OFF)
+if(RAVON_FUZZ AND NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND RAVON_SANITIZE STREQUAL "address"))
+  message(FATAL_ERROR "RAVON_FUZZ=ON needs clang and RAVON_SANITIZE=address (cmake --preset asan)")
 endif()

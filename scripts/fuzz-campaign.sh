@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A longer libFuzzer campaign than CI's: builds every fuzz target (the fuzz preset's settings, in a build
+# A longer libFuzzer campaign than CI's: builds every fuzz target (the asan preset's settings, in a build
 # folder of its own), fuzzes each for a given time, merges the inputs that reach new coverage into
 # tests/fuzz/corpus/<name> (libFuzzer's -merge=1 keeps only those), and prints per target the executions,
 # the coverage before and after, the corpus files added and any crash (left under <build>/campaign/).
@@ -44,9 +44,9 @@ if ((build_first)); then
   if command -v ccache >/dev/null; then
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   fi
-  # The cache variables of the fuzz preset in CMakePresets.json.
+  # The cache variables of the asan preset in CMakePresets.json.
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-    -DCMAKE_CXX_COMPILER=clang++ -DRAVON_FUZZ=ON -DRAVON_WERROR=OFF "${launcher[@]}" >/dev/null
+    -DCMAKE_CXX_COMPILER=clang++ -DRAVON_SANITIZE=address -DRAVON_FUZZ=ON "${launcher[@]}" >/dev/null
   cmake --build "$build" -j "${RAVON_BUILD_JOBS:-2}" --target $(printf 'fuzz_%s ' $targets)
 fi
 

@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
 # README command 2 (and .ci/run): install the dependencies, then build and run the whole test suite
-# in the normal build, under ASan+UBSan, and the threaded parts under TSan.
+# in the normal build, under ASan+UBSan (with a short libFuzzer run of every fuzz target), and the
+# threaded parts under TSan: one CMake workflow preset each (CMakePresets.json).
 # RAVON_PRESETS="default" limits the run to some of the presets.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/install-deps.sh
 start=$(date +%s)
-for preset in ${RAVON_PRESETS:-default asan tsan fuzz}; do
-  echo "=== preset $preset: configure, build, test"
-  cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset"
-  ctest --preset "$preset"
+for preset in ${RAVON_PRESETS:-default asan tsan}; do
+  echo "=== preset $preset: configure, build, test ($(( $(date +%s) - start )) s so far)"
+  cmake --workflow --preset "$preset"
 done
 echo "=== all presets passed in $(( $(date +%s) - start )) s"

@@ -1,15 +1,32 @@
 # Fuzz targets: each is one LLVMFuzzerTestOneInput over a parser. Two ways to build them:
 #  - every preset links them with replay_main.cpp and ctest feeds them the seed corpus and the crash
 #    regressions (tests/fuzz/corpus/<name>/), so a fixed crash stays fixed under gcc, ASan and TSan alike;
-#  - the fuzz preset (clang, RAVON_FUZZ=ON) links libFuzzer and ctest runs each for RAVON_FUZZ_SECONDS.
-set(RAVON_FUZZ_SECONDS 30 CACHE STRING "How long ctest fuzzes each target in the fuzz preset")
+#  - the asan preset (clang, RAVON_FUZZ=ON) links libFuzzer and `ctest --preset fuzz` runs each for
+#    RAVON_FUZZ_SECONDS; libFuzzer reads the corpus first, so the regressions are replayed there too.
+set(RAVON_FUZZ_SECONDS 30 CACHE STRING "How long ctest fuzzes each target (RAVON_FUZZ=ON)")
+
+# libFuzzer's coverage feedback comes from the parser libraries a target links, so those are instrumented
+# (harmless for the other tests that link them); the rest of the build is not. Clang refuses a
+# precompiled header built without the instrumentation, so these compile without it.
+function(ravon_instrument_for_fuzzing target)
+  get_target_property(real ${target} ALIASED_TARGET)
+  if(NOT real)
+    set(real ${target})
+  endif()
+  target_compile_options(${real} PRIVATE -fsanitize=fuzzer-no-link)
+  set_target_properties(${real} PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
+endfunction()
 
 function(ravon_add_fuzzer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINKS" ${ARGN})
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   if(RAVON_FUZZ)
     add_executable(fuzz_${name} ${ARG_SOURCES})
+    ravon_instrument_for_fuzzing(fuzz_${name})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    foreach(library IN LISTS ARG_LINKS)
+      ravon_instrument_for_fuzzing(${library})
+    endforeach()
     set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
     file(MAKE_DIRECTORY ${work})
     add_test(NAME fuzz.${name}

@@ -15,8 +15,10 @@ if(ARAVIS_FOUND)
   ravon_target_defaults(timesync_aravis_tests)
   target_link_libraries(timesync_aravis_tests PRIVATE ravon::timesync PkgConfig::ARAVIS GTest::gtest_main)
   add_test(NAME timesync_aravis_fake_camera_stamps COMMAND timesync_aravis_tests)
-  set_tests_properties(timesync_aravis_fake_camera_stamps PROPERTIES LABELS aravis RESOURCE_LOCK aravis_gv_loopback
-                       TIMEOUT 60)
+  # Label timing: it judges scatter in microseconds, which a sanitizer's slowdown swamps (the asan preset
+  # leaves it out; the mapper's logic runs under ASan in timesync_tests).
+  set_tests_properties(timesync_aravis_fake_camera_stamps PROPERTIES LABELS "aravis;timing"
+                       RESOURCE_LOCK aravis_gv_loopback TIMEOUT 60)
 endif()
 
 if(TARGET ravon-clock-eval)
