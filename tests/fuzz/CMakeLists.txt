@@ -1,6 +1,6 @@
 # Fuzz targets: each is one LLVMFuzzerTestOneInput over a parser. Two ways to build them:
-#  - every preset links them with replay_main.cpp and ctest feeds them the seed corpus and the crash
-#    regressions (tests/fuzz/corpus/<name>/), so a fixed crash stays fixed under gcc, ASan and TSan alike;
+#  - the default and tsan presets link them with replay_main.cpp and ctest feeds them the seed corpus and
+#    the crash regressions (tests/fuzz/corpus/<name>/), so a fixed crash stays fixed under gcc and TSan;
 #  - the asan preset (clang, RAVON_FUZZ=ON) links libFuzzer and `ctest --preset fuzz` runs each for
 #    RAVON_FUZZ_SECONDS; libFuzzer reads the corpus first, so the regressions are replayed there too.
 set(RAVON_FUZZ_SECONDS 30 CACHE STRING "How long ctest fuzzes each target (RAVON_FUZZ=ON)")
