@@ -202,17 +202,31 @@ class Run {
     bool first_frame = true, after_gap = false;
     std::optional<hal::SystemTime> previous;
     std::uint32_t previous_epoch = 0;
+    // The last frame with images: a short gap is tracked across from it.
+    Eigen::Isometry3d last_frame_pose = pose;
+    hal::SystemTime last_frame_t{0};
+    std::uint32_t last_frame_epoch = 0;
+    const auto restart = [&] {
+      auto fresh = vo::StereoOdometry::create(calibration(), options_.vo);
+      if (fresh) {
+        odometry.emplace(std::move(*fresh));
+        gate.emplace(options_.gate, options_.vo, odometry->geometry());
+        odometry->set_track_filter(&*gate);
+      }
+    };
     while (auto item = paired_.pop()) {
       PoseRecord record;
       record.index = item->index;
       record.t_ns = item->t_ns;
+      const hal::SystemTime now{item->t_ns};
       // The frame that began a new mapping epoch may have been dropped on the way: the epoch tells it.
-      const bool reanchored = previous && item->epoch != previous_epoch;
+      // Placeholders carry no epoch of their own.
+      const bool reanchored = previous && item->frame && item->epoch != previous_epoch;
       record.clock_step = reanchored && item->clock_step;
       record.clock_epoch = item->epoch;
-      record.odometry = prior_for(previous, hal::SystemTime{item->t_ns}, reanchored);
-      previous = hal::SystemTime{item->t_ns};
-      previous_epoch = item->epoch;
+      record.odometry = prior_for(previous, now, reanchored);
+      previous = now;
+      if (item->frame) previous_epoch = item->epoch;
       const vo::MotionPrior* prior = record.odometry.prior ? &*record.odometry.prior : nullptr;
       Eigen::Isometry3d delta = prior != nullptr ? prior->camera_delta : Eigen::Isometry3d::Identity();
       if (!item->frame) {
@@ -220,16 +234,27 @@ class Run {
         after_gap = !first_frame;
       } else {
         if (after_gap) {
-          // The last images are a gap old: the VO starts again from this frame, the odometry bridged the gap.
-          auto fresh = vo::StereoOdometry::create(calibration(), options_.vo);
-          if (fresh) {
-            odometry.emplace(std::move(*fresh));
-            gate.emplace(options_.gate, options_.vo, odometry->geometry());
-            odometry->set_track_filter(&*gate);
-          }
-          record.vo_restarted = true;
           after_gap = false;
-          odometry->step(item->frame->stereo, nullptr);
+          const bool short_gap =
+              item->t_ns - last_frame_t.ns <= std::chrono::nanoseconds(options_.track_across_gap).count();
+          std::optional<vo::StepResult> across;
+          if (short_gap) {
+            // The odometry over the whole gap, from the last frame the VO saw.
+            const odometry_input::FramePrior bridge =
+                prior_for(last_frame_t, now, item->epoch != last_frame_epoch);
+            across = odometry->step(item->frame->stereo, bridge.prior ? &*bridge.prior : nullptr);
+          }
+          if (across && across->ok) {
+            record.vo_ok = true;
+            record.tracked_across_gap = true;
+            pose = last_frame_pose;
+            delta = across->camera_delta;
+          } else {
+            // The last images are too old: the VO starts again from this frame, the odometry bridged the gap.
+            restart();
+            record.vo_restarted = true;
+            odometry->step(item->frame->stereo, nullptr);
+          }
         } else {
           const vo::StepResult step = odometry->step(item->frame->stereo, prior);
           record.vo_ok = step.ok;
@@ -253,6 +278,11 @@ class Run {
         first_frame = false;
       }
       pose = pose * delta.inverse();
+      if (item->frame) {
+        last_frame_pose = pose;
+        last_frame_t = now;
+        last_frame_epoch = item->epoch;
+      }
       record.camera_pose = pose;
       record.vehicle_pose = vehicle_from_camera * pose * camera_from_vehicle;
       record.ingest_to_pose_ns = steady_ns() - item->ingest_ns;

@@ -40,6 +40,9 @@ struct RunOptions {
   std::size_t queue_capacity = 4;
   // Live sources: a receive that waits this long without a pair is one camera-lost placeholder frame.
   std::chrono::milliseconds receive_timeout{200};
+  // After a camera gap no longer than this, the VO first tries to track from the last frame before it
+  // (a lost frame or two); after a longer one, or when that fails, it starts again from the new frame.
+  std::chrono::milliseconds track_across_gap{1000};
   // Pairing: the longest wait for the odometry covering a frame (rig time.pairing_wait_ms).
   std::chrono::milliseconds odometry_wait{50};
   timesync::ClockMapperConfig camera_clock;
@@ -58,11 +61,12 @@ struct RunOptions {
 
 // One pose, as the output stage sees it.
 struct PoseRecord {
-  std::uint64_t index = 0;         // frames and placeholders in source order
-  std::int64_t t_ns = 0;           // the exposure on system time (datasets: their stamp)
-  std::uint64_t device_ticks = 0;  // the left camera's own stamp (0 when camera_lost)
-  bool camera_lost = false;        // no images: the pose is the odometry's
-  bool vo_restarted = false;       // the first frame after a camera gap: the VO started again
+  std::uint64_t index = 0;          // frames and placeholders in source order
+  std::int64_t t_ns = 0;            // the exposure on system time (datasets: their stamp)
+  std::uint64_t device_ticks = 0;   // the left camera's own stamp (0 when camera_lost)
+  bool camera_lost = false;         // no images: the pose is the odometry's
+  bool vo_restarted = false;        // the first frame after a camera gap: the VO started again
+  bool tracked_across_gap = false;  // the first frame after a short camera gap: tracked from the last one
   bool clock_step = false;  // the first frame processed after a system clock step re-anchored the mapper
   std::uint32_t clock_epoch = 0;
   odometry_input::FramePrior odometry;  // the prior built for this frame (or why there is none)

@@ -1,6 +1,6 @@
 // ravon-vo's fault rows of issue 5 on a scripted live rig, in real time:
 //  (a) both cameras gone for 10 s: the pose goes on with the odometry, those poses are flagged camera_lost,
-//      and the VO starts again when the cameras are back;
+//      and the VO starts again when the cameras are back; after a short gap it tracks across instead;
 //  (b) the odometry silent for 2 s: the frames go vision-only, flagged with the reason;
 //  (c) the system clock steps by +-1 s: the camera clock mapper re-anchors, the frame across the step gets
 //      no odometry delta, and the pose does not jump.
@@ -122,7 +122,8 @@ TEST(RavonVoFaults, BothCamerasGoneForTenSecondsTheOdometryCarriesThePoseAndTheV
     if (lost == 0) before_gap = &r;
     if (lost > 0 && first_after == nullptr) {
       first_after = &r;
-      EXPECT_TRUE(r.vo_restarted);
+      EXPECT_TRUE(r.vo_restarted) << "10 s are too long to track across";
+      EXPECT_FALSE(r.tracked_across_gap);
       continue;
     }
     if (first_after != nullptr) {
@@ -147,6 +148,45 @@ TEST(RavonVoFaults, BothCamerasGoneForTenSecondsTheOdometryCarriesThePoseAndTheV
   EXPECT_GT(truly.norm(), 2.0);
   EXPECT_LT((moved - truly).norm(), 0.05 * truly.norm() + 0.1);
   EXPECT_GE(after_ok, after * 9 / 10) << "the VO resumed";
+  expect_follows_truth(run, 0.05);
+}
+
+// A lost frame or two with the odometry silent as well (the bench without a DSP): the VO tracks from the
+// last frame before the gap, so the motion over the gap is measured, not lost.
+TEST(RavonVoFaults, AShortCameraGapIsTrackedAcrossByTheVoAlone) {
+  testing::Faults faults;
+  faults.odometry_gap_from_ns = 1 * kSecond;
+  faults.odometry_gap_to_ns = 4 * kSecond;
+  faults.camera_gap_from_ns = 2 * kSecond;
+  faults.camera_gap_to_ns = 2 * kSecond + 350'000'000;
+  faults.end_ns = 5 * kSecond;
+  const LiveRun run = run_live(faults);
+  const PoseRecord* before_gap = nullptr;
+  const PoseRecord* first_after = nullptr;
+  std::size_t lost = 0;
+  for (const PoseRecord& r : run.records) {
+    if (r.camera_lost) {
+      ++lost;
+      EXPECT_TRUE(r.odometry.vision_only()) << "the odometry was to be silent over the camera gap";
+    } else if (lost == 0) {
+      before_gap = &r;
+    } else if (first_after == nullptr) {
+      first_after = &r;
+    }
+  }
+  ASSERT_GE(lost, 1u);
+  ASSERT_NE(before_gap, nullptr);
+  ASSERT_NE(first_after, nullptr);
+  EXPECT_TRUE(first_after->tracked_across_gap);
+  EXPECT_TRUE(first_after->vo_ok);
+  EXPECT_FALSE(first_after->vo_restarted);
+  EXPECT_TRUE(first_after->odometry.vision_only());
+  const Eigen::Vector3d moved =
+      first_after->vehicle_pose.translation() - before_gap->vehicle_pose.translation();
+  const Eigen::Vector3d truly =
+      run.relative_truth(*first_after).translation() - run.relative_truth(*before_gap).translation();
+  EXPECT_GT(truly.norm(), 0.3) << "the gap is to span some motion";
+  EXPECT_LT((moved - truly).norm(), 0.05 * truly.norm() + 0.02);
   expect_follows_truth(run, 0.05);
 }
 
