@@ -20,7 +20,8 @@ Trajectory anchored(const Trajectory& t) {
 }  // namespace
 
 hal::Status write_top_view(const std::filesystem::path& file, const Trajectory& estimate_in,
-                           const Trajectory& truth_in, const std::string& title) {
+                           const Trajectory& truth_in, const std::string& title,
+                           const std::string& reference_label) {
   const Trajectory estimate = anchored(estimate_in), truth = anchored(truth_in);
   const Trajectory& reference = truth.empty() ? estimate : truth;
   if (reference.empty()) return hal::make_error(hal::ErrorCode::kInvalidData, "top view: no poses to draw");
@@ -71,8 +72,10 @@ hal::Status write_top_view(const std::filesystem::path& file, const Trajectory& 
   draw(estimate, cv::Scalar(200, 60, 0));
   const char* names = "xyz";
   cv::putText(image, title, {10, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(image, "ground truth", {10, size - 35}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 160, 0), 1,
-              cv::LINE_AA);
+  if (!truth.empty()) {
+    cv::putText(image, reference_label, {10, size - 35}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 160, 0),
+                1, cv::LINE_AA);
+  }
   cv::putText(image, "estimate", {10, size - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(200, 60, 0), 1,
               cv::LINE_AA);
   const std::string axes_text = std::string("horizontal: ") + names[ax] + ", vertical: " + names[ay] +

@@ -214,6 +214,16 @@ bool Outputs::finish(const RunSummary& summary) {
     (void)eval::write_kitti(out / "groundtruth.kitti", truth_);
   } else {
     std::printf("no ground truth: no metrics\n");
+    // A live run: the estimate against the wheel odometry, or alone.
+    const bool with_wheels = options_.odometry && wheels_.poses().size() >= 2;
+    if (estimate_.size() >= 2) {
+      if (auto plot = eval::write_top_view(out / "top_view.png", estimate_,
+                                           with_wheels ? wheels_.poses() : eval::Trajectory{},
+                                           options_.description, "wheel odometry");
+          !plot) {
+        spdlog::warn("{}", plot.error().message);
+      }
+    }
   }
   std::fflush(stdout);
   return ok;
