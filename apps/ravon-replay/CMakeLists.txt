@@ -1,10 +1,10 @@
 # ravon-replay: a recording through the mocks into the odometry pipeline, or out to the bench (fake GigE
 # cameras, CAN onto SocketCAN, SLCAN or an SLCAN adapter emulated on a pty) with the original timing.
-add_library(ravon_replay_core STATIC src/can_player.cpp src/pipeline_replay.cpp src/slcan_pty_adapter.cpp)
+add_library(ravon_replay_core STATIC src/can_player.cpp src/pipeline_replay.cpp)
 target_include_directories(ravon_replay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ravon_replay_core
-  PUBLIC ravon::can ravon::vo ravon::mocks_recording
-  PRIVATE ravon::mocks_can ravon::mocks_sim spdlog::spdlog)
+  PUBLIC ravon::can ravon::vo ravon::mocks_recording ravon::mocks_can
+  PRIVATE ravon::mocks_sim spdlog::spdlog)
 ravon_target_defaults(ravon_replay_core)
 
 add_executable(ravon-replay src/main.cpp)

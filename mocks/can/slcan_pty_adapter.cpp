@@ -1,4 +1,4 @@
-#include "replay/slcan_pty_adapter.hpp"
+#include "mocks/can/slcan_pty_adapter.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -13,7 +13,7 @@
 
 #include "drivers/can/slcan_protocol.hpp"
 
-namespace ravon::replay {
+namespace ravon::mocks::can {
 namespace {
 
 namespace slcan = drivers::can::slcan;
@@ -134,4 +134,4 @@ void SlcanPtyAdapter::drain(std::chrono::milliseconds timeout) const {
   }
 }
 
-}  // namespace ravon::replay
+}  // namespace ravon::mocks::can

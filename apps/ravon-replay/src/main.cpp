@@ -23,10 +23,10 @@
 
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/can/socketcan_bus.hpp"
+#include "mocks/can/slcan_pty_adapter.hpp"
 #include "mocks/recording/recording_reader.hpp"
 #include "replay/can_player.hpp"
 #include "replay/pipeline_replay.hpp"
-#include "replay/slcan_pty_adapter.hpp"
 #include "rig/rig_config.hpp"
 
 namespace {
@@ -126,7 +126,7 @@ int run_bench(const fs::path& recording, const BenchOptions& options) {
     frames = std::move(*read);
   }
   std::unique_ptr<hal::CanBus> bus;
-  std::unique_ptr<replay::SlcanPtyAdapter> pty;
+  std::unique_ptr<mocks::can::SlcanPtyAdapter> pty;
   replay::CanSink sink;
   if (!options.can_interface.empty()) {
     drivers::can::SocketCanConfig config;
@@ -136,7 +136,7 @@ int run_bench(const fs::path& recording, const BenchOptions& options) {
     bus = std::make_unique<drivers::can::SlcanBus>(
         drivers::can::SlcanConfig{options.slcan_device, options.bitrate});
   } else if (!options.slcan_pty.empty()) {
-    auto adapter = replay::SlcanPtyAdapter::create(fs::path(options.slcan_pty));
+    auto adapter = mocks::can::SlcanPtyAdapter::create(fs::path(options.slcan_pty));
     if (!adapter) {
       spdlog::error("{}", adapter.error().message);
       return 2;

@@ -16,7 +16,7 @@
 #include "hal/can.hpp"
 #include "hal/result.hpp"
 
-namespace ravon::replay {
+namespace ravon::mocks::can {
 
 class SlcanPtyAdapter {
  public:
@@ -49,4 +49,4 @@ class SlcanPtyAdapter {
   std::thread thread_;
 };
 
-}  // namespace ravon::replay
+}  // namespace ravon::mocks::can
