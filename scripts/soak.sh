@@ -6,10 +6,10 @@
 #
 #   sudo scripts/soak.sh --minutes 10 --build build/default
 #
-# The DSP: --dsp slcan uses the rig's SLCAN adapter as it is (bench.yaml: a pty at can.device that an
-# emulator, given with --dsp-command, must serve); --dsp mock (the default) plays the DSP frames of a
-# ravon-sim recording of the same world through the mock bus, by a copy of the rig file whose can
-# section says so.
+# The DSP: --dsp fake-stereo (the default) has ravon-fake-stereo serve the simulated world's encoder DSP,
+# in step with its images, on an SLCAN adapter emulated on a pty at the rig's can.device (bench.yaml:
+# /tmp/ravon-bench-slcan); --dsp slcan leaves the rig's SLCAN adapter to an emulator that --dsp-command
+# starts.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$(pwd)
@@ -17,17 +17,17 @@ root=$(pwd)
 minutes=10
 build=build/default
 rig=apps/rig/examples/bench.yaml
-dsp=mock
+dsp=fake-stereo
 dsp_command=""
 sample_s=30
 usage() {
   cat <<EOF
-usage: $0 [--minutes N] [--build DIR] [--rig FILE] [--dsp mock|slcan] [--dsp-command CMD]
+usage: $0 [--minutes N] [--build DIR] [--rig FILE] [--dsp fake-stereo|slcan] [--dsp-command CMD]
   --minutes N      soak length (default $minutes)
   --build DIR      build folder holding the programs (default $build)
   --rig FILE       rig file for ravon-vo --config (default $rig)
-  --dsp mock       DSP frames of a ravon-sim recording on the mock bus (default)
-  --dsp slcan      the rig's SLCAN adapter; --dsp-command CMD starts the DSP emulator serving it
+  --dsp fake-stereo  ravon-fake-stereo serves the simulated DSP at the rig's can.device (default)
+  --dsp slcan        the rig's SLCAN adapter; --dsp-command CMD starts the DSP emulator serving it
 EOF
 }
 while (($#)); do
@@ -42,11 +42,10 @@ while (($#)); do
   esac
 done
 [[ "$minutes" =~ ^[0-9]+$ && "$minutes" -gt 0 ]] || { echo "--minutes needs a whole number > 0" >&2; exit 2; }
-[[ "$dsp" == mock || "$dsp" == slcan ]] || { echo "--dsp is mock or slcan, not '$dsp'" >&2; exit 2; }
+[[ "$dsp" == fake-stereo || "$dsp" == slcan ]] || { echo "--dsp is fake-stereo or slcan, not '$dsp'" >&2; exit 2; }
 
 vo="$build/apps/ravon-vo/ravon-vo"
 fake="$build/apps/ravon-fake-stereo/ravon-fake-stereo"
-sim="$build/apps/ravon-sim/ravon-sim"
 for program in "$vo" "$fake"; do
   [[ -x "$program" ]] || { echo "$program is missing: build it first (cmake --build $build)" >&2; exit 1; }
 done
@@ -74,28 +73,19 @@ for address in "${addresses[@]}"; do
   fi
 done
 
-config="$rig"
-if [[ "$dsp" == mock ]]; then
-  [[ -x "$sim" ]] || { echo "$sim is missing: --dsp mock needs ravon-sim" >&2; exit 1; }
-  "$sim" --scenario track20 --output "$work/sim-recording" >"$work/sim.log" 2>&1 ||
-    { echo "ravon-sim failed:" >&2; cat "$work/sim.log" >&2; exit 1; }
-  # The rig file with its can section replaced by the mock replay, and relative paths made absolute
-  # (they resolve against the rig file's folder, which the copy leaves).
-  rig_dir=$(cd "$(dirname "$rig")" && pwd)
-  config="$work/rig.yaml"
-  awk -v dir="$rig_dir" -v replay="$work/sim-recording" '
-    /^can:/ { print "can:\n  backend: mock\n  replay: " replay; skip = 1; next }
-    skip && /^[^ #]/ { skip = 0 }
-    skip { next }
-    /^ *path: / && $2 !~ /^\// { sub(/path: /, "path: " dir "/") }
-    { print }' "$rig" >"$config"
+fake_dsp=()
+if [[ "$dsp" == fake-stereo ]]; then
+  # The rig's can.device, where ravon-vo's SLCAN driver opens the adapter.
+  device=$(awk '/^can:/{c=1; next} c && /^ *device:/{print $2; exit} /^[a-z]/{c=0}' "$rig")
+  [[ -n "$device" ]] || { echo "$rig: --dsp fake-stereo needs an SLCAN can.device in the rig" >&2; exit 1; }
+  fake_dsp=(--dsp-pty "$device")
 elif [[ -n "$dsp_command" ]]; then
   bash -c "$dsp_command" >"$work/dsp.log" 2>&1 &
   pids+=($!)
   sleep 2
 fi
 
-"$fake" --source sim --left-address "${addresses[0]}" --right-address "${addresses[1]}" \
+"$fake" --source sim --left-address "${addresses[0]}" --right-address "${addresses[1]}" "${fake_dsp[@]}" \
   </dev/null >"$work/fake-stereo.log" 2>&1 &
 pids+=($!)
 for ((i = 0; i < 600; ++i)); do
@@ -105,7 +95,7 @@ for ((i = 0; i < 600; ++i)); do
 done
 grep -q '^ready' "$work/fake-stereo.log" || { echo "ravon-fake-stereo not ready after 600 s" >&2; exit 1; }
 
-"$vo" --config "$config" --no-window --output "$work/vo-out" >"$work/vo.log" 2>&1 &
+"$vo" --config "$rig" --no-window --output "$work/vo-out" >"$work/vo.log" 2>&1 &
 vo_pid=$!
 pids+=($vo_pid)
 rss_kb() { awk '/^VmRSS:/{print $2}' "/proc/$vo_pid/status" 2>/dev/null; }
@@ -141,6 +131,7 @@ summary=$(sed -n '/^frames [0-9]*, vo failures/,$p' "$work/vo.log")
 [[ -n "$summary" ]] || { echo "no summary in $work/vo.log:" >&2; tail -20 "$work/vo.log" >&2; exit 1; }
 echo "$summary"
 frames=$(sed -n -E 's/^frames ([0-9]+), vo failures.*/\1/p' <<<"$summary")
+vision_only=$(sed -n -E 's/^frames [0-9]+, .*vision only ([0-9]+),.*/\1/p' <<<"$summary")
 drops=$(sed -n -E 's/^queue .* dropped ([0-9]+),.*/\1/p' <<<"$summary" | awk '{n += $1} END {print n + 0}')
 p99_exposure=$(sed -n -E 's/^latency exposure -> pose: .*p99 ([0-9.]+) ms.*/\1/p' <<<"$summary")
 p99_receive=$(sed -n -E 's/^latency receive -> pose: .*p99 ([0-9.]+) ms.*/\1/p' <<<"$summary")
@@ -148,7 +139,7 @@ echo "=== soak figures ($minutes min, $(nproc) cores, load average $(cut -d' ' -
 echo "RSS start ${rss_start} kB, end ${rss_end} kB, growth $((rss_end - rss_start)) kB"
 # The first 30 s fill the queues, OpenCV's buffers and the pyramids: growth after that is what a leak shows.
 [[ -n "${rss_warm:-}" ]] && echo "RSS at ${sample_s} s ${rss_warm} kB, growth from there to the end $((rss_end - rss_warm)) kB"
-echo "frames processed: ${frames:-?}"
+echo "frames processed: ${frames:-?}, of which without the odometry (vision only): ${vision_only:-?}"
 echo "drops (pipeline queues): $drops"
 echo "latency p99: exposure -> pose ${p99_exposure:-?} ms, receive -> pose ${p99_receive:-?} ms"
 echo "RSS samples: $work/rss.txt; logs: $work/"

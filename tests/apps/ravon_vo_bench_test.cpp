@@ -1,8 +1,11 @@
 // The bench end to end: ravon-fake-stereo serving the simulated world (track20) as two GigE Vision cameras on
-// loopback, and ravon-vo --config on a bench rig file reading them through Aravis, live. The poses are
-// matched to the simulated frames by their device stamps and scored against the world's truth.
+// loopback and its encoder DSP, in step, on an SLCAN adapter emulated on a pty; ravon-vo --config on a bench
+// rig file reads them through Aravis and the SLCAN driver, live. The poses are matched to the simulated
+// frames by their device stamps and scored against the world's truth; the frames must have had the
+// odometry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,7 +30,7 @@ std::vector<std::string> split(const std::string& line, char separator) {
   return fields;
 }
 
-TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
+TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
   const FakeRigAddresses rig{"127.0.6.1", "127.0.6.2", "BENCH-L", "BENCH-R"};
   if (auto why = aravis::testing::loopback_unavailable(rig))
     GTEST_SKIP() << "no loopback addresses: " << *why;
@@ -44,7 +47,7 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   {
-    // apps/rig/examples/bench.yaml with this test's camera serials and no CAN bus.
+    // apps/rig/examples/bench.yaml with this test's camera serials and SLCAN pty.
     std::ofstream yaml(dir / "bench.yaml");
     yaml << "name: bench-test\nsource: {kind: gige}\ncameras:\n"
          << "  left: {id: " << rig.left_serial << ", pixel_format: Mono8, rate_hz: 10}\n"
@@ -55,9 +58,13 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
          << "/apps/rig/examples/bench_calibration.yaml}\n"
          << "extrinsics:\n  vehicle_from_camera: {translation_m: [0.5, 0.15, 1.5], roll_deg: 0, pitch_deg: "
             "5.729578, yaw_deg: 0}\n"
-         << "can: {backend: none}\ntime: {camera_latency_ms: 4.0, pairing_wait_ms: 50}\n";
+         << "can: {backend: slcan, device: " << (dir / "slcan").string() << ", bitrate: 500000}\n"
+         << "wheels: {mode: four_wheel, wheel_radius_m: 0.32, ticks_per_revolution: 2048, wheelbase_m: 1.6, "
+            "track_m: 1.2}\n"
+         << "time: {camera_latency_ms: 4.0, dsp_latency_ms: 1.5, pairing_wait_ms: 50}\n";
   }
-  aravis::testing::ChildProcess server = aravis::testing::serve(rig, source, "both", {"--fps", "10"});
+  aravis::testing::ChildProcess server =
+      aravis::testing::serve(rig, source, "both", {"--fps", "10", "--dsp-pty", (dir / "slcan").string()});
   ASSERT_TRUE(server.running()) << server.output();
   const std::string command = std::string(RAVON_VO_BINARY) + " --config " + (dir / "bench.yaml").string() +
                               " --max-frames 150 --no-window --output " + (dir / "out").string() + " > " +
@@ -77,7 +84,15 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
   std::ifstream tum(dir / "out" / "trajectory.tum");
   std::string header, row, pose_line;
   std::getline(csv, header);
+  const std::vector<std::string> columns = split(header, ',');
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const std::size_t odometry_column = column("odometry"), distrusted_column = column("prior_distrusted");
+  ASSERT_LT(odometry_column, columns.size());
+  ASSERT_LT(distrusted_column, columns.size());
   std::vector<std::size_t> index;
+  std::vector<bool> with_odometry, distrusted;
   std::vector<Eigen::Isometry3d> estimate;
   std::size_t camera_lost_rows = 0;
   while (std::getline(csv, row) && std::getline(tum, pose_line)) {
@@ -87,7 +102,8 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
       ++camera_lost_rows;
       continue;
     }
-    const auto stamp = library->frame_for_stamp(std::stoull(split(row, ',').back()));
+    const std::vector<std::string> fields = split(row, ',');
+    const auto stamp = library->frame_for_stamp(std::stoull(fields.back()));
     ASSERT_TRUE(stamp) << "a pose whose stamp is no simulated frame: " << row;
     const std::vector<std::string> p = split(pose_line, ' ');
     ASSERT_EQ(p.size(), 8u);
@@ -98,6 +114,8 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
                         .toRotationMatrix();
     index.push_back(*stamp);
     estimate.push_back(pose);
+    with_odometry.push_back(fields.at(odometry_column) == "\"ok\"");
+    distrusted.push_back(fields.at(distrusted_column) == "1");
   }
   // The cameras repeat the drive: score the longest stretch where the frames go forward.
   std::size_t best_from = 0, best_length = 0;
@@ -115,17 +133,24 @@ TEST(RavonVoBench, FakeGigeStereoOnLoopbackMeetsTheSimulatedTrackBar) {
     est.push_back(origin * estimate[i]);
     truth.push_back((*world)->trajectory().at((*world)->frame_true_ns(index[i])).world_from_vehicle);
   }
-  std::size_t skipped = 0;
-  for (std::size_t i = best_from + 1; i < best_from + best_length; ++i)
+  std::size_t skipped = 0, odometry_frames = 0, distrusted_frames = 0;
+  for (std::size_t i = best_from + 1; i < best_from + best_length; ++i) {
     skipped += index[i] - index[i - 1] - 1;
+    if (with_odometry[i]) ++odometry_frames;
+    if (distrusted[i]) ++distrusted_frames;
+  }
   const eval::TrajectoryMetrics m = eval::evaluate(est, truth);
   std::printf(
       "bench: %zu poses scored (frames %zu..%zu, %zu lost on the way), path %.2f m, end-point drift %.3f %%, "
-      "mean deviation %.4f m, ATE RMSE %.4f m\n",
+      "mean deviation %.4f m, ATE RMSE %.4f m; %zu with the odometry, %zu with the prior distrusted\n",
       best_length, index[best_from], index[best_from + best_length - 1], skipped, m.path_length_m,
-      m.end_drift_percent, m.mean_deviation_m, m.ate_rmse_m);
+      m.end_drift_percent, m.mean_deviation_m, m.ate_rmse_m, odometry_frames, distrusted_frames);
   EXPECT_LE(m.end_drift_percent, 0.5);
   EXPECT_LE(m.mean_deviation_m, 0.05);
+  // The DSP is in step with the cameras: the frames have the odometry, and it agrees with the images.
+  EXPECT_GE(odometry_frames, (best_length - 1) * 9 / 10);
+  EXPECT_LE(distrusted_frames, (best_length - 1) / 10);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "top_view.png")) << "no top view of the live run";
   std::filesystem::remove_all(dir);
 }
 

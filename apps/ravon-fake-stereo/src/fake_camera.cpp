@@ -65,6 +65,11 @@ void fill(ArvBuffer* buffer, void* user_data, guint32, guint32, ArvPixelFormat p
 
 }  // namespace
 
+std::int64_t initial_frame_period_ns(const FrameLibrary& library, double rate_hz) {
+  const double rate = rate_hz > 0 ? rate_hz : 1e9 / static_cast<double>(library.source_period_ns());
+  return static_cast<std::int64_t>(1e6 / rate + 0.5) * 1000;
+}
+
 FakeCamera::FakeCamera(const FrameLibrary& library, FakeCameraOptions options)
     : library_(library), options_(std::move(options)), handle_(std::make_unique<Handle>()) {}
 
@@ -93,9 +98,8 @@ hal::Result<std::unique_ptr<FakeCamera>> FakeCamera::start(const FrameLibrary& l
                                  static_cast<guint32>(library.width()));
   arv_fake_camera_write_register(camera, ARV_FAKE_CAMERA_REGISTER_HEIGHT,
                                  static_cast<guint32>(library.height()));
-  const double rate = opts.rate_hz > 0 ? opts.rate_hz : 1e9 / static_cast<double>(library.source_period_ns());
   arv_fake_camera_write_register(camera, ARV_FAKE_CAMERA_REGISTER_ACQUISITION_FRAME_PERIOD_US,
-                                 static_cast<guint32>(1e6 / rate + 0.5));
+                                 static_cast<guint32>(initial_frame_period_ns(library, opts.rate_hz) / 1000));
   arv_fake_camera_set_fill_pattern(camera, fill, &handle);
   return fake;
 }

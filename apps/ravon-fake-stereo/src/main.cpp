@@ -1,6 +1,7 @@
 // ravon-fake-stereo: the bench's camera pair. Two GigE Vision cameras (Aravis's fake GigE camera), one
 // per address, sending the images of a dataset folder (KITTI or ASL layout), a ravon recording, the
-// simulated world or synthetic pairs, stamped with the source's own times.
+// simulated world or synthetic pairs, stamped with the source's own times. With --dsp-pty it also serves the
+// simulated world's encoder DSP on an SLCAN adapter emulated on a pty, in step with the images.
 //
 // Loopback (the bench and the tests): each camera needs an address of its own on an interface. By default
 // the left one is 127.0.0.1 and the right one 127.0.0.2; the program adds 127.0.0.2 to lo when it runs as
@@ -20,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "fake_stereo/dsp_pty_server.hpp"
 #include "fake_stereo/fake_camera.hpp"
 #include "fake_stereo/loopback_address.hpp"
 #include "fake_stereo/source.hpp"
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   double lost_per_thousand = 0;
   std::string cameras = "both";
   double duration_s = 0;
+  std::string dsp_pty;
   app.add_option("--source", source.kind,
                  "Image source: synthetic, dataset (KITTI or ASL folder), recording (ravon ASL recording), "
                  "sim (the simulated world)")
@@ -71,7 +74,16 @@ int main(int argc, char** argv) {
                  "Serve both cameras, or only the left or the right one (for restart tests)")
       ->check(CLI::IsMember({"both", "left", "right"}));
   app.add_option("--duration", duration_s, "Seconds to serve; 0 serves until SIGINT or SIGTERM");
+  app.add_option(
+      "--dsp-pty", dsp_pty,
+      "Also serve the simulated world's encoder DSP (--source sim), in step with the images, on an "
+      "SLCAN adapter emulated on a pty linked at this path (a bench rig's can.device). It keeps "
+      "step at the initial frame rate; a driver that changes the cameras' rate leaves it behind");
   CLI11_PARSE(app, argc, argv);
+  if (!dsp_pty.empty() && source.kind != "sim") {
+    spdlog::error("--dsp-pty serves the simulated world's DSP: it needs --source sim, not {}", source.kind);
+    return 2;
+  }
 
   source.synthetic.rate_hz = rate_hz > 0 ? rate_hz : source.synthetic.rate_hz;
   auto library = load_library(source);
@@ -104,6 +116,24 @@ int main(int argc, char** argv) {
                 library->frames().size(), library->width(), library->height(), lost_per_thousand);
     return true;
   };
+  std::unique_ptr<DspPtyServer> dsp;
+  if (!dsp_pty.empty()) {
+    auto timeline = sim_dsp_timeline(source, library->frames().size());
+    if (!timeline) {
+      spdlog::error("simulated DSP: {}", timeline.error().message);
+      return 1;
+    }
+    const std::size_t samples = timeline->samples.size();
+    auto server =
+        DspPtyServer::start(std::move(*timeline), initial_frame_period_ns(*library, rate_hz), dsp_pty);
+    if (!server) {
+      spdlog::error("simulated DSP: {}", server.error().message);
+      return 1;
+    }
+    dsp = std::move(*server);
+    std::printf("serving the encoder DSP on an SLCAN adapter on %s, linked at %s: %zu samples per cycle\n",
+                dsp->slave_path().c_str(), dsp_pty.c_str(), samples);
+  }
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     if (!start_camera(i)) return 1;
   }
@@ -149,5 +179,12 @@ int main(int argc, char** argv) {
     command.clear();
   }
   served.clear();
+  if (dsp) {
+    const DspServerStatistics statistics = dsp->statistics();
+    std::printf("DSP: %llu frames sent, %llu due while the channel was closed, %llu refused\n",
+                static_cast<unsigned long long>(statistics.sent),
+                static_cast<unsigned long long>(statistics.channel_closed),
+                static_cast<unsigned long long>(statistics.refused));
+  }
   return 0;
 }

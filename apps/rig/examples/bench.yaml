@@ -1,10 +1,11 @@
 # Hardware-in-the-loop bench: the real drivers against devices the project serves on this computer.
-#  - Two fake GigE Vision cameras on loopback, serving the simulated world:
+#  - Two fake GigE Vision cameras on loopback, serving the simulated world, and the world's encoder DSP
+#    in step with them on an SLCAN adapter emulated on a pty (no kernel CAN needed) linked at can.device:
 #      sudo ip addr add 127.0.0.2/8 dev lo; sudo ip addr add 127.0.0.3/8 dev lo
-#      ravon-fake-stereo --source sim --left-address 127.0.0.2 --right-address 127.0.0.3
-#  - The encoder DSP's frames on an SLCAN adapter emulated on a pty (no kernel CAN needed), linked at
-#    the path below. To replay a recording's CAN stream instead, use
-#      can: {backend: mock, replay: recordings/sim-track20-1}
+#      ravon-fake-stereo --source sim --left-address 127.0.0.2 --right-address 127.0.0.3 \
+#        --dsp-pty /tmp/ravon-bench-slcan
+#  - To play a recording out to the bench instead (its images and its CAN frames with their timing):
+#      ravon-replay RECORDING --bench --slcan-pty /tmp/ravon-bench-slcan
 name: bench-loopback
 
 source:

@@ -17,6 +17,10 @@ struct FakeCameraOptions {
   double lost_per_thousand = 0;  // GVSP packets dropped on purpose
 };
 
+// The frame period a camera starts with: `rate_hz`, or the source's own rate when it is 0; whole
+// microseconds, as the camera's period register holds it.
+std::int64_t initial_frame_period_ns(const FrameLibrary& library, double rate_hz);
+
 class FakeCamera {
  public:
   static hal::Result<std::unique_ptr<FakeCamera>> start(const FrameLibrary& library,
