@@ -13,6 +13,7 @@
 #include "drivers/can/dsp_decoder.hpp"
 #include "drivers/can/slcan_bus.hpp"
 #include "fake_stereo/dsp_timeline.hpp"
+#include "mocks/sim/world.hpp"
 
 namespace ravon::fake_stereo {
 namespace {
@@ -37,6 +38,7 @@ TEST(DspTimeline, HoldsOneCycleOfTheWorldsSamplesAfterTheFirstFrame) {
   EXPECT_NEAR(static_cast<double>(timeline.frame_period_ns), 1e8, 1e5);
   // The world's DSP samples at 100 Hz.
   EXPECT_NEAR(static_cast<double>(timeline.samples.size()), 400.0, 2.0);
+
   for (std::size_t i = 0; i < timeline.offset_ns.size(); ++i) {
     EXPECT_GE(timeline.offset_ns[i], 0);
     EXPECT_LT(timeline.offset_ns[i], timeline.cycle_ns);
@@ -44,6 +46,29 @@ TEST(DspTimeline, HoldsOneCycleOfTheWorldsSamplesAfterTheFirstFrame) {
       EXPECT_GT(timeline.offset_ns[i], timeline.offset_ns[i - 1]);
     }
   }
+}
+
+TEST(DspTimeline, TheDrivesLastFramesHaveSamplesUpToTheEndOfTheCycle) {
+  auto world = mocks::sim::SimWorld::create(mocks::sim::SimConfig{});
+  ASSERT_TRUE(world) << world.error().message;
+  SourceOptions options;
+  options.kind = "sim";
+  options.first_frame = (*world)->frame_count() - kFrames;
+  auto timeline = sim_dsp_timeline(options, kFrames);
+  ASSERT_TRUE(timeline) << timeline.error().message;
+  // The drive ends with its last frame; the cycle a frame period later. The DSP must not fall silent there.
+  const std::int64_t sample_period = timeline->cycle_ns / 400;
+  EXPECT_GE(timeline->offset_ns.back(), timeline->cycle_ns - 2 * sample_period);
+  for (std::size_t i = 1; i < timeline->offset_ns.size(); ++i) {
+    EXPECT_LT(timeline->offset_ns[i] - timeline->offset_ns[i - 1], 2 * sample_period) << "a hole at " << i;
+  }
+  drivers::can::DspDecoder decoder;
+  for (std::size_t i = 0; i < timeline->samples.size(); ++i) {
+    for (const hal::CanFrame& frame : drivers::can::dsp::encode_sample(timeline->repeated(i, 0))) {
+      EXPECT_FALSE(decoder.push(frame).rejection) << "sample " << i;
+    }
+  }
+  EXPECT_EQ(decoder.statistics().missed_samples, 0u);
 }
 
 TEST(DspTimeline, ARepeatedCycleGoesOnWhereTheLastOneEndedForTheDecoder) {
