@@ -39,36 +39,52 @@ hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file
                              std::to_string(fields) + " fields; a TUM line has 8, a KITTI line 12");
 }
 
-hal::Status write_tum(const std::filesystem::path& file, const std::vector<std::int64_t>& t_ns,
-                      const Trajectory& poses) {
-  std::ofstream out(file);
-  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot open for writing");
-  char line[256];
-  for (std::size_t i = 0; i < poses.size() && i < t_ns.size(); ++i) {
-    const Eigen::Quaterniond q(poses[i].linear());
-    const Eigen::Vector3d t = poses[i].translation();
+hal::Result<TrajectoryWriter> TrajectoryWriter::open(const std::filesystem::path& file,
+                                                     TrajectoryFormat format) {
+  TrajectoryWriter writer;
+  writer.file_ = file;
+  writer.format_ = format;
+  writer.out_.open(file);
+  if (!writer.out_) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot open for writing");
+  return writer;
+}
+
+void TrajectoryWriter::append(std::int64_t t_ns, const Eigen::Isometry3d& pose) {
+  char line[320];
+  if (format_ == TrajectoryFormat::kTum) {
+    const Eigen::Quaterniond q(pose.linear());
+    const Eigen::Vector3d t = pose.translation();
     std::snprintf(line, sizeof line, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
-                  static_cast<double>(t_ns[i]) * 1e-9, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
-    out << line;
+                  static_cast<double>(t_ns) * 1e-9, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+  } else {
+    std::snprintf(line, sizeof line, "%.9e %.9e %.9e %.9e %.9e %.9e %.9e %.9e %.9e %.9e %.9e %.9e\n",
+                  pose(0, 0), pose(0, 1), pose(0, 2), pose(0, 3), pose(1, 0), pose(1, 1), pose(1, 2),
+                  pose(1, 3), pose(2, 0), pose(2, 1), pose(2, 2), pose(2, 3));
   }
-  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": write failed");
+  out_ << line;
+}
+
+hal::Status TrajectoryWriter::close() {
+  out_.flush();
+  const bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok || !out_) return hal::make_error(hal::ErrorCode::kIo, file_.string() + ": write failed");
   return {};
 }
 
+hal::Status write_tum(const std::filesystem::path& file, const std::vector<std::int64_t>& t_ns,
+                      const Trajectory& poses) {
+  auto writer = TrajectoryWriter::open(file, TrajectoryFormat::kTum);
+  if (!writer) return tl::unexpected(writer.error());
+  for (std::size_t i = 0; i < poses.size() && i < t_ns.size(); ++i) writer->append(t_ns[i], poses[i]);
+  return writer->close();
+}
+
 hal::Status write_kitti(const std::filesystem::path& file, const Trajectory& poses) {
-  std::ofstream out(file);
-  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot open for writing");
-  char number[32];
-  for (const auto& pose : poses) {
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 4; ++c) {
-        std::snprintf(number, sizeof number, "%.9e", pose(r, c));
-        out << number << (r == 2 && c == 3 ? "\n" : " ");
-      }
-    }
-  }
-  if (!out) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": write failed");
-  return {};
+  auto writer = TrajectoryWriter::open(file, TrajectoryFormat::kKitti);
+  if (!writer) return tl::unexpected(writer.error());
+  for (const auto& pose : poses) writer->append(0, pose);
+  return writer->close();
 }
 
 void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth, std::int64_t max_dt_ns,

@@ -2,6 +2,7 @@
 // Trajectory files: TUM ("t x y z qx qy qz qw") and KITTI (3x4 row-major per line), read and written.
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "hal/result.hpp"
@@ -16,6 +17,22 @@ struct StampedTrajectory {
 
 // Reads either format, told apart by the number of fields on the first line (8: TUM, 12: KITTI).
 hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file);
+
+enum class TrajectoryFormat { kTum, kKitti };
+
+// Writes poses to a trajectory file as they come: a long run keeps none of them in memory.
+class TrajectoryWriter {
+ public:
+  static hal::Result<TrajectoryWriter> open(const std::filesystem::path& file, TrajectoryFormat format);
+  void append(std::int64_t t_ns, const Eigen::Isometry3d& pose);  // t_ns is not written to KITTI files
+  // Flushes and closes; the error names the file.
+  hal::Status close();
+
+ private:
+  std::filesystem::path file_;
+  TrajectoryFormat format_ = TrajectoryFormat::kTum;
+  std::ofstream out_;
+};
 
 hal::Status write_tum(const std::filesystem::path& file, const std::vector<std::int64_t>& t_ns,
                       const Trajectory& poses);

@@ -36,12 +36,6 @@ void progress(std::size_t done, std::size_t total, double last_ms) {
   std::fflush(stderr);
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 std::int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
@@ -67,12 +61,26 @@ hal::Result<std::unique_ptr<Outputs>> Outputs::open(const OutputOptions& options
   }
   auto log = FrameLog::open(options.folder / "frames.csv");
   if (!log) return tl::unexpected(log.error());
-  return std::unique_ptr<Outputs>(new Outputs(options, std::move(*log), vehicle_from_camera));
+  auto tum = eval::TrajectoryWriter::open(options.folder / "trajectory.tum", eval::TrajectoryFormat::kTum);
+  if (!tum) return tl::unexpected(tum.error());
+  auto kitti =
+      eval::TrajectoryWriter::open(options.folder / "trajectory.kitti", eval::TrajectoryFormat::kKitti);
+  if (!kitti) return tl::unexpected(kitti.error());
+  TrajectoryFiles files{std::move(*tum), std::move(*kitti), std::nullopt};
+  if (options.odometry) {
+    auto wheels = eval::TrajectoryWriter::open(options.folder / "wheels.tum", eval::TrajectoryFormat::kTum);
+    if (!wheels) return tl::unexpected(wheels.error());
+    files.wheels = std::move(*wheels);
+  }
+  return std::unique_ptr<Outputs>(
+      new Outputs(options, std::move(*log), std::move(files), vehicle_from_camera));
 }
 
-Outputs::Outputs(const OutputOptions& options, FrameLog log, const Eigen::Isometry3d& vehicle_from_camera)
+Outputs::Outputs(const OutputOptions& options, FrameLog log, TrajectoryFiles files,
+                 const Eigen::Isometry3d& vehicle_from_camera)
     : options_(options),
       log_(std::move(log)),
+      files_(std::move(files)),
       wheels_(options.truth_frame == TruthFrame::kLeftCamera ? odometry_input::TrajectoryFrame::kLeftCamera
                                                              : odometry_input::TrajectoryFrame::kVehicle,
               vehicle_from_camera) {
@@ -106,14 +114,17 @@ void Outputs::on_pose(const PoseRecord& record) {
   log_.write(record);
   const bool camera_truth = options_.truth_frame == TruthFrame::kLeftCamera;
   const Eigen::Isometry3d& pose = camera_truth ? record.camera_pose : record.vehicle_pose;
-  stamps_.push_back(record.t_ns);
-  estimate_.push_back(pose);
+  ++poses_;
+  files_.tum.append(record.t_ns, pose);
+  files_.kitti.append(record.t_ns, pose);
   if (record.truth) {
     truth_.push_back(*record.truth);
     estimate_with_truth_.push_back(pose);
   }
-  if (options_.odometry) wheels_.add(record.t_ns, record.odometry);
-  step_ms_.push_back(record.report.times.total_ms);
+  if (files_.wheels) {
+    if (auto wheel_pose = wheels_.add(record.odometry)) files_.wheels->append(record.t_ns, *wheel_pose);
+  }
+  step_.add(static_cast<std::int64_t>(record.report.times.total_ms * 1e6));
   if (!record.overlay.empty()) {
     if (options_.overlay_folder) {
       char name[32];
@@ -134,7 +145,7 @@ void Outputs::on_pose(const PoseRecord& record) {
 
 void Outputs::console(const PoseRecord& record) {
   if (options_.expected_frames > 0) {
-    progress(stamps_.size(), options_.expected_frames, record.report.times.total_ms);
+    progress(poses_, options_.expected_frames, record.report.times.total_ms);
     return;
   }
   const std::int64_t now = steady_ns();
@@ -166,16 +177,11 @@ bool Outputs::finish(const RunSummary& summary) {
   if (terminal()) std::fprintf(stderr, "\n");
   bool ok = log_.close() && !write_failed_;
   const std::filesystem::path& out = options_.folder;
-  for (const auto& status : {eval::write_tum(out / "trajectory.tum", stamps_, estimate_),
-                             eval::write_kitti(out / "trajectory.kitti", estimate_)}) {
-    if (!status) {
-      spdlog::error("{}", status.error().message);
-      ok = false;
-    }
-  }
-  if (options_.odometry) {
-    if (auto written = wheels_.write_tum(out / "wheels.tum"); !written) {
-      spdlog::error("{}", written.error().message);
+  for (eval::TrajectoryWriter* file :
+       {&files_.tum, &files_.kitti, files_.wheels ? &*files_.wheels : nullptr}) {
+    if (file == nullptr) continue;
+    if (auto closed = file->close(); !closed) {
+      spdlog::error("{}", closed.error().message);
       ok = false;
     }
   }
@@ -185,7 +191,7 @@ bool Outputs::finish(const RunSummary& summary) {
       "%zu%s\n",
       summary.poses, summary.vo_failures, summary.camera_lost, summary.vision_only, summary.distrusted,
       summary.clock_steps, summary.stopped ? " (stopped by a signal)" : "");
-  std::printf("median vo step %.2f ms\n", median(step_ms_));
+  std::printf("median vo step %.2f ms\n", step_.percentile_ms(50));
   for (const QueueReport& q : summary.queues) {
     std::printf("queue %-14s %-11s pushed %llu, dropped %llu, high water %zu\n", q.name.c_str(),
                 pipeline::to_string(q.policy), static_cast<unsigned long long>(q.statistics.pushed),
@@ -214,15 +220,18 @@ bool Outputs::finish(const RunSummary& summary) {
     (void)eval::write_kitti(out / "groundtruth.kitti", truth_);
   } else {
     std::printf("no ground truth: no metrics\n");
-    // A live run: the estimate against the wheel odometry, or alone.
-    const bool with_wheels = options_.odometry && wheels_.poses().size() >= 2;
-    if (estimate_.size() >= 2) {
-      if (auto plot = eval::write_top_view(out / "top_view.png", estimate_,
-                                           with_wheels ? wheels_.poses() : eval::Trajectory{},
+    // A live run: the estimate against the wheel odometry, or alone, read back from the files just closed.
+    auto estimate = eval::read_trajectory(out / "trajectory.tum");
+    auto wheels = files_.wheels && wheels_.poses() >= 2 ? eval::read_trajectory(out / "wheels.tum")
+                                                        : hal::Result<eval::StampedTrajectory>{};
+    if (estimate && estimate->poses.size() >= 2 && wheels) {
+      if (auto plot = eval::write_top_view(out / "top_view.png", estimate->poses, wheels->poses,
                                            options_.description, "wheel odometry");
           !plot) {
         spdlog::warn("{}", plot.error().message);
       }
+    } else if (!estimate || !wheels) {
+      spdlog::warn("no top view: {}", (!estimate ? estimate : wheels).error().message);
     }
   }
   std::fflush(stdout);

@@ -12,8 +12,10 @@
 
 #include "frame_log.hpp"
 #include "odometry_input/wheel_trajectory.hpp"
+#include "pipeline/latency_stats.hpp"
 #include "pipeline_run.hpp"
 #include "timesync/chrony_monitor.hpp"
+#include "trajectory_io.hpp"
 #include "trajectory_metrics.hpp"
 
 namespace ravon::apps {
@@ -39,19 +41,26 @@ class Outputs final : public PoseSink {
   // Writes the trajectories and the plot, flushes everything and prints the summary. False on a write error.
   bool finish(const RunSummary& summary);
 
-  std::size_t poses() const { return stamps_.size(); }
+  std::size_t poses() const { return poses_; }
 
  private:
-  Outputs(const OutputOptions& options, FrameLog log, const Eigen::Isometry3d& vehicle_from_camera);
+  // Written pose by pose, so that memory stays flat however long a live run lasts.
+  struct TrajectoryFiles {
+    eval::TrajectoryWriter tum, kitti;
+    std::optional<eval::TrajectoryWriter> wheels;
+  };
+  Outputs(const OutputOptions& options, FrameLog log, TrajectoryFiles files,
+          const Eigen::Isometry3d& vehicle_from_camera);
   void console(const PoseRecord& record);
   std::string ntp_state() const;
 
   OutputOptions options_;
   FrameLog log_;
+  TrajectoryFiles files_;
   odometry_input::WheelTrajectory wheels_;
-  std::vector<std::int64_t> stamps_;
-  eval::Trajectory estimate_, truth_, estimate_with_truth_;
-  std::vector<double> step_ms_;
+  std::size_t poses_ = 0;
+  eval::Trajectory truth_, estimate_with_truth_;  // only sources with ground truth, which are finite
+  pipeline::LatencyStats step_;
   bool write_failed_ = false;
   bool window_open_ = false;
   // The status line's window: poses and their inliers and wrong-flow tracks since it was last printed.

@@ -5,11 +5,8 @@
 // (FramePrior::vision_only) is left out and the chain continues from the last pose (the motion across a gap
 // is lost, as the odometry lost it).
 #include <Eigen/Geometry>
-#include <cstdint>
-#include <filesystem>
-#include <vector>
+#include <optional>
 
-#include "hal/result.hpp"
 #include "odometry_input/prior_builder.hpp"
 
 namespace ravon::odometry_input {
@@ -24,24 +21,19 @@ class WheelTrajectory {
   explicit WheelTrajectory(TrajectoryFrame frame = TrajectoryFrame::kVehicle,
                            const Eigen::Isometry3d& vehicle_from_camera = Eigen::Isometry3d::Identity());
 
-  // Frame by frame, in time order: the first call sets the origin; later ones chain prior.delta.
-  void add(std::int64_t t_ns, const FramePrior& prior);
+  // Frame by frame, in time order: the first call sets the origin; later ones chain prior.delta. The pose
+  // at this frame, in the frame the constructor chose; none for a frame without a delta.
+  std::optional<Eigen::Isometry3d> add(const FramePrior& prior);
 
-  const std::vector<std::int64_t>& t_ns() const { return t_ns_; }
-  // In the frame the constructor chose.
-  const std::vector<Eigen::Isometry3d>& poses() const { return poses_; }
+  std::size_t poses() const { return poses_; }
   std::size_t skipped() const { return skipped_; }
-
-  // TUM ("t x y z qx qy qz qw", t in seconds), through ravon-eval's trajectory_io.
-  hal::Status write_tum(const std::filesystem::path& file) const;
 
  private:
   TrajectoryFrame frame_;
   Eigen::Isometry3d vehicle_from_camera_;
   Eigen::Isometry3d vehicle_pose_ = Eigen::Isometry3d::Identity();
   bool started_ = false;
-  std::vector<std::int64_t> t_ns_;
-  std::vector<Eigen::Isometry3d> poses_;
+  std::size_t poses_ = 0;
   std::size_t skipped_ = 0;
 };
 
