@@ -11,7 +11,8 @@ add_library(ravon_fake_stereo_core STATIC
   src/source.cpp
   src/synthetic_stereo_source.cpp)
 target_include_directories(ravon_fake_stereo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ravon_fake_stereo_core PUBLIC ravon::hal ravon::mocks_can PRIVATE ravon::can ravon::mocks_dataset ravon::mocks_recording ravon::mocks_sim PkgConfig::ARAVIS_FAKE)
+target_link_libraries(ravon_fake_stereo_core PUBLIC ravon::hal ravon::mocks_can ravon::mocks_sim
+  PRIVATE ravon::can ravon::mocks_dataset ravon::mocks_recording PkgConfig::ARAVIS_FAKE)
 ravon_target_defaults(ravon_fake_stereo_core)
 
 add_executable(ravon-fake-stereo src/main.cpp)

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "mocks/sim/world.hpp"
-
 namespace ravon::fake_stereo {
 namespace {
 
@@ -32,12 +30,7 @@ hal::WheelSample DspTimeline::repeated(std::size_t index, std::int64_t cycle) co
 }
 
 hal::Result<DspTimeline> sim_dsp_timeline(const SourceOptions& options, std::size_t frames) {
-  mocks::sim::SimConfig config;
-  config.seed = options.sim_seed;
-  auto scenario = mocks::sim::scenario_from_name(options.sim_scenario);
-  if (!scenario) return tl::unexpected(scenario.error());
-  config.scenario = *scenario;
-  auto world = mocks::sim::SimWorld::create(config);
+  auto world = create_sim_world(options);
   if (!world) return tl::unexpected(world.error());
   const mocks::sim::SimWorld& sim = **world;
   if (frames < 2 || options.first_frame + frames > sim.frame_count()) {

@@ -7,6 +7,15 @@
 
 namespace ravon::fake_stereo {
 
+hal::Result<std::unique_ptr<mocks::sim::SimWorld>> create_sim_world(const SourceOptions& options) {
+  mocks::sim::SimConfig config;
+  config.seed = options.sim_seed;
+  auto scenario = mocks::sim::scenario_from_name(options.sim_scenario);
+  if (!scenario) return tl::unexpected(scenario.error());
+  config.scenario = *scenario;
+  return mocks::sim::SimWorld::create(config);
+}
+
 hal::Result<FrameLibrary> load_library(const SourceOptions& options) {
   if (options.kind == "synthetic") {
     SyntheticStereoSource source(options.synthetic);
@@ -27,12 +36,7 @@ hal::Result<FrameLibrary> load_library(const SourceOptions& options) {
     return FrameLibrary::read(**source, options.first_frame, options.max_frames);
   }
   if (options.kind == "sim") {
-    mocks::sim::SimConfig config;
-    config.seed = options.sim_seed;
-    auto scenario = mocks::sim::scenario_from_name(options.sim_scenario);
-    if (!scenario) return tl::unexpected(scenario.error());
-    config.scenario = *scenario;
-    auto world = mocks::sim::SimWorld::create(config);
+    auto world = create_sim_world(options);
     if (!world) return tl::unexpected(world.error());
     mocks::sim::SimStereoCamera source(std::shared_ptr<mocks::sim::SimWorld>(std::move(*world)),
                                        mocks::sim::Playback::kAsFastAsRead);

@@ -1,9 +1,11 @@
 #pragma once
 // Where the fake cameras' images come from: any hal::StereoCamera, read into a FrameLibrary.
+#include <memory>
 #include <string>
 
 #include "fake_stereo/frame_library.hpp"
 #include "fake_stereo/synthetic_stereo_source.hpp"
+#include "mocks/sim/world.hpp"
 
 namespace ravon::fake_stereo {
 
@@ -18,5 +20,8 @@ struct SourceOptions {
 };
 
 hal::Result<FrameLibrary> load_library(const SourceOptions& options);
+
+// The simulated world of options.sim_scenario and options.sim_seed.
+hal::Result<std::unique_ptr<mocks::sim::SimWorld>> create_sim_world(const SourceOptions& options);
 
 }  // namespace ravon::fake_stereo
