@@ -117,12 +117,16 @@ void Outputs::on_pose(const PoseRecord& record) {
   ++poses_;
   files_.tum.append(record.t_ns, pose);
   files_.kitti.append(record.t_ns, pose);
+  estimate_path_.add(pose);
   if (record.truth) {
     truth_.push_back(*record.truth);
     estimate_with_truth_.push_back(pose);
   }
   if (files_.wheels) {
-    if (auto wheel_pose = wheels_.add(record.odometry)) files_.wheels->append(record.t_ns, *wheel_pose);
+    if (auto wheel_pose = wheels_.add(record.odometry)) {
+      files_.wheels->append(record.t_ns, *wheel_pose);
+      wheel_path_.add(*wheel_pose);
+    }
   }
   step_.add(static_cast<std::int64_t>(record.report.times.total_ms * 1e6));
   if (!record.overlay.empty()) {
@@ -220,18 +224,13 @@ bool Outputs::finish(const RunSummary& summary) {
     (void)eval::write_kitti(out / "groundtruth.kitti", truth_);
   } else {
     std::printf("no ground truth: no metrics\n");
-    // A live run: the estimate against the wheel odometry, or alone, read back from the files just closed.
-    auto estimate = eval::read_trajectory(out / "trajectory.tum");
-    auto wheels = files_.wheels && wheels_.poses() >= 2 ? eval::read_trajectory(out / "wheels.tum")
-                                                        : hal::Result<eval::StampedTrajectory>{};
-    if (estimate && estimate->poses.size() >= 2 && wheels) {
-      if (auto plot = eval::write_top_view(out / "top_view.png", estimate->poses, wheels->poses,
+    // A live run: the estimate against the wheel odometry, or alone.
+    if (estimate_path_.poses().size() >= 2) {
+      if (auto plot = eval::write_top_view(out / "top_view.png", estimate_path_.poses(), wheel_path_.poses(),
                                            options_.description, "wheel odometry");
           !plot) {
         spdlog::warn("{}", plot.error().message);
       }
-    } else if (!estimate || !wheels) {
-      spdlog::warn("no top view: {}", (!estimate ? estimate : wheels).error().message);
     }
   }
   std::fflush(stdout);

@@ -14,6 +14,7 @@
 #include "odometry_input/wheel_trajectory.hpp"
 #include "pipeline/latency_stats.hpp"
 #include "pipeline_run.hpp"
+#include "thinned_path.hpp"
 #include "timesync/chrony_monitor.hpp"
 #include "trajectory_io.hpp"
 #include "trajectory_metrics.hpp"
@@ -60,6 +61,7 @@ class Outputs final : public PoseSink {
   odometry_input::WheelTrajectory wheels_;
   std::size_t poses_ = 0;
   eval::Trajectory truth_, estimate_with_truth_;  // only sources with ground truth, which are finite
+  ThinnedPath estimate_path_, wheel_path_;        // for the top view of a run without ground truth
   pipeline::LatencyStats step_;
   bool write_failed_ = false;
   bool window_open_ = false;
