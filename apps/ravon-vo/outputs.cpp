@@ -225,8 +225,8 @@ bool Outputs::finish(const RunSummary& summary) {
   } else {
     std::printf("no ground truth: no metrics\n");
     // A live run: the estimate against the wheel odometry, or alone.
-    if (estimate_path_.poses().size() >= 2) {
-      if (auto plot = eval::write_top_view(out / "top_view.png", estimate_path_.poses(), wheel_path_.poses(),
+    if (const eval::Trajectory estimate = estimate_path_.poses(); estimate.size() >= 2) {
+      if (auto plot = eval::write_top_view(out / "top_view.png", estimate, wheel_path_.poses(),
                                            options_.description, "wheel odometry");
           !plot) {
         spdlog::warn("{}", plot.error().message);

@@ -9,22 +9,27 @@ namespace ravon::apps {
 
 class ThinnedPath {
  public:
-  ThinnedPath() { poses_.reserve(kCapacity); }
+  // The storage is allocated and written once here, so that the resident memory does not creep up as the
+  // path fills.
+  ThinnedPath() : poses_(kCapacity, Eigen::Isometry3d::Identity()) {}
 
   void add(const Eigen::Isometry3d& pose) {
     if (seen_++ % stride_ != 0) return;
-    poses_.push_back(pose);
-    if (poses_.size() < kCapacity) return;
-    for (std::size_t i = 0; 2 * i < poses_.size(); ++i) poses_[i] = poses_[2 * i];
-    poses_.resize((poses_.size() + 1) / 2);
+    poses_[size_++] = pose;
+    if (size_ < kCapacity) return;
+    for (std::size_t i = 0; 2 * i < size_; ++i) poses_[i] = poses_[2 * i];
+    size_ = (size_ + 1) / 2;
     stride_ *= 2;
   }
-  const eval::Trajectory& poses() const { return poses_; }
+  eval::Trajectory poses() const {
+    return {poses_.begin(), poses_.begin() + static_cast<std::ptrdiff_t>(size_)};
+  }
 
  private:
   static constexpr std::size_t kCapacity = 4096;
   std::size_t stride_ = 1;
   std::size_t seen_ = 0;
+  std::size_t size_ = 0;
   eval::Trajectory poses_;
 };
 

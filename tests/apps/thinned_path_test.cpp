@@ -15,15 +15,16 @@ Eigen::Isometry3d at(double x) {
 TEST(ThinnedPath, KeepsEveryPoseOfAShortRun) {
   ThinnedPath path;
   for (int i = 0; i < 100; ++i) path.add(at(i));
-  ASSERT_EQ(path.poses().size(), 100u);
-  EXPECT_EQ(path.poses()[57].translation().x(), 57);
+  const eval::Trajectory kept = path.poses();
+  ASSERT_EQ(kept.size(), 100u);
+  EXPECT_EQ(kept[57].translation().x(), 57);
 }
 
 TEST(ThinnedPath, ALongRunIsThinnedEvenlyWithinABound) {
   ThinnedPath path;
   const int poses = 100'000;  // almost 3 hours at 10 Hz
   for (int i = 0; i < poses; ++i) path.add(at(i));
-  const eval::Trajectory& kept = path.poses();
+  const eval::Trajectory kept = path.poses();
   ASSERT_GE(kept.size(), 2048u);
   ASSERT_LE(kept.size(), 4096u);
   EXPECT_EQ(kept.front().translation().x(), 0);
