@@ -181,12 +181,15 @@ TEST(RavonVoFaults, AShortCameraGapIsTrackedAcrossByTheVoAlone) {
   EXPECT_TRUE(first_after->vo_ok);
   EXPECT_FALSE(first_after->vo_restarted);
   EXPECT_TRUE(first_after->odometry.vision_only());
+  // The motion over the gap in the vehicle's frame before it, so that the heading error gathered up to
+  // the gap does not count against the step.
   const Eigen::Vector3d moved =
-      first_after->vehicle_pose.translation() - before_gap->vehicle_pose.translation();
+      (before_gap->vehicle_pose.inverse() * first_after->vehicle_pose).translation();
   const Eigen::Vector3d truly =
-      run.relative_truth(*first_after).translation() - run.relative_truth(*before_gap).translation();
+      (run.relative_truth(*before_gap).inverse() * run.relative_truth(*first_after)).translation();
   EXPECT_GT(truly.norm(), 0.3) << "the gap is to span some motion";
-  EXPECT_LT((moved - truly).norm(), 0.05 * truly.norm() + 0.02);
+  EXPECT_LT((moved - truly).norm(), 0.05 * truly.norm() + 0.02)
+      << "moved " << moved.transpose() << ", truly " << truly.transpose();
   expect_follows_truth(run, 0.05);
 }
 
