@@ -205,15 +205,6 @@ class Run {
     // The last frame with images: a short gap is tracked across from it.
     Eigen::Isometry3d last_frame_pose = pose;
     hal::SystemTime last_frame_t{0};
-    std::uint32_t last_frame_epoch = 0;
-    const auto restart = [&] {
-      auto fresh = vo::StereoOdometry::create(calibration(), options_.vo);
-      if (fresh) {
-        odometry.emplace(std::move(*fresh));
-        gate.emplace(options_.gate, options_.vo, odometry->geometry());
-        odometry->set_track_filter(&*gate);
-      }
-    };
     while (auto item = paired_.pop()) {
       PoseRecord record;
       record.index = item->index;
@@ -240,8 +231,7 @@ class Run {
           std::optional<vo::StepResult> across;
           if (short_gap) {
             // The odometry over the whole gap, from the last frame the VO saw.
-            const odometry_input::FramePrior bridge =
-                prior_for(last_frame_t, now, item->epoch != last_frame_epoch);
+            const odometry_input::FramePrior bridge = prior_for(last_frame_t, now, reanchored);
             across = odometry->step(item->frame->stereo, bridge.prior ? &*bridge.prior : nullptr);
           }
           if (across && across->ok) {
@@ -251,7 +241,12 @@ class Run {
             delta = across->camera_delta;
           } else {
             // The last images are too old: the VO starts again from this frame, the odometry bridged the gap.
-            restart();
+            auto fresh = vo::StereoOdometry::create(calibration(), options_.vo);
+            if (fresh) {
+              odometry.emplace(std::move(*fresh));
+              gate.emplace(options_.gate, options_.vo, odometry->geometry());
+              odometry->set_track_filter(&*gate);
+            }
             record.vo_restarted = true;
             odometry->step(item->frame->stereo, nullptr);
           }
@@ -281,7 +276,6 @@ class Run {
       if (item->frame) {
         last_frame_pose = pose;
         last_frame_t = now;
-        last_frame_epoch = item->epoch;
       }
       record.camera_pose = pose;
       record.vehicle_pose = vehicle_from_camera * pose * camera_from_vehicle;
