@@ -93,6 +93,45 @@ TEST_F(GateTest, TheRefinedPassAbsorbsThePitchThatPlanarOdometryCannotSee) {
   EXPECT_GE(c.true_positive, 48);
 }
 
+// Tracking noise of `sigma_px` per image coordinate on every current observation, and every fourth track
+// moved by 2.2-2.8 px: just beyond the 2 px that makes flow wrong.
+std::vector<bool> noisy_with_slight_disturbers(std::vector<Correspondence>& tracks, const StereoGeometry& g,
+                                               double sigma_px, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0, sigma_px);
+  std::uniform_real_distribution<double> shift(2.2, 2.8);
+  std::vector<bool> outlier(tracks.size(), false);
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const double du = k % 4 == 0 ? shift(rng) : 0;
+    outlier[k] = du != 0;
+    tracks[k].current.u_left += du + noise(rng);
+    tracks[k].current.v += noise(rng);
+    tracks[k].current.u_right += du + noise(rng);
+    tracks[k].current_point = g.triangulate(tracks[k].current, 0);
+  }
+  return outlier;
+}
+
+TEST_F(GateTest, AroundTheConfirmedMotionTheGateFollowsTheNoiseTheTracksShow) {
+  const MotionPrior prior = camera_prior(straight(0.3), test_vehicle_from_camera());
+  // Precise tracks: the gate closes in and rejects flow that is only 2.2 px off.
+  auto precise = static_scene(geometry, prior.camera_delta, 200, 8);
+  const auto slight = noisy_with_slight_disturbers(precise, geometry, 0.15, 9);
+  std::vector<TrackClass> verdicts(precise.size());
+  gate.classify(precise, prior, geometry, verdicts);
+  ASSERT_TRUE(gate.outcome().refined);
+  Counts c = score(verdicts, slight);
+  EXPECT_EQ(c.false_negative, 0);
+  EXPECT_LE(c.false_positive, 2);
+  // Noisy tracks: the gate opens instead of rejecting the static world's noise.
+  auto noisy = static_scene(geometry, prior.camera_delta, 200, 8);
+  const auto unused = noisy_with_slight_disturbers(noisy, geometry, 0.6, 9);
+  gate.classify(noisy, prior, geometry, verdicts);
+  ASSERT_TRUE(gate.outcome().refined);
+  c = score(verdicts, unused);
+  EXPECT_LE(c.false_positive, 8);  // of 150 static tracks
+}
+
 TEST_F(GateTest, WithoutTheRefinedPassTheGateGrowsWithTheOdometrysCovariance) {
   GateParams params;
   params.refine = false;

@@ -39,6 +39,7 @@ OdometryGate::OdometryGate(const GateParams& gate, const OdometryParams& odometr
   flags_.reserve(capacity);
   candidates_.reserve(capacity);
   scratch_.reserve(capacity);
+  residuals_.reserve(capacity);
   cells_.reserve(static_cast<std::size_t>(gate.distrust_grid * gate.distrust_grid));
 }
 
@@ -48,7 +49,7 @@ int OdometryGate::gate(std::span<const Correspondence> correspondences, const Ei
   const double k2 = params_.gate_sigmas * params_.gate_sigmas;
   const double min2 = params_.min_gate_px * params_.min_gate_px;
   // Tracked at t and matched at t-1 and t: two measurements per coordinate, four per disparity.
-  const double tracking2 = params_.tracking_sigma_px * params_.tracking_sigma_px;
+  const double tracking2 = tracking_sigma_px_ * tracking_sigma_px_;
   int consistent = 0;
   for (std::size_t k = 0; k < correspondences.size(); ++k) {
     const Correspondence& c = correspondences[k];
@@ -73,6 +74,23 @@ int OdometryGate::gate(std::span<const Correspondence> correspondences, const Ei
     if (image_ok && disparity_ok) ++consistent;
   }
   return consistent;
+}
+
+void OdometryGate::measure_tracking_noise(std::span<const Correspondence> correspondences,
+                                          const Eigen::Isometry3d& motion, const StereoGeometry& geometry,
+                                          std::span<const TrackClass> verdicts) {
+  residuals_.clear();
+  for (std::size_t k = 0; k < correspondences.size(); ++k) {
+    if (verdicts[k] != TrackClass::kConsistent) continue;
+    const StereoObservation p = geometry.project(motion * correspondences[k].previous_point, 0);
+    residuals_.push_back(
+        std::hypot(correspondences[k].current.u_left - p.u_left, correspondences[k].current.v - p.v));
+  }
+  if (residuals_.empty()) return;
+  const auto mid = residuals_.begin() + static_cast<std::ptrdiff_t>(residuals_.size() / 2);
+  std::nth_element(residuals_.begin(), mid, residuals_.end());
+  // The median of a 2D Gaussian residual's norm is 1.177 sigma; the residual holds two measurements.
+  tracking_sigma_px_ = std::max(params_.min_tracking_sigma_px, *mid / (1.1774 * std::sqrt(2.0)));
 }
 
 double OdometryGate::mahalanobis2(const Eigen::Isometry3d& motion, const MotionPrior& prior) const {
@@ -174,6 +192,7 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
   prior_ = prior;
   ego_motion_ = prior.camera_delta;
   outcome_.tracks = static_cast<int>(correspondences.size());
+  tracking_sigma_px_ = params_.tracking_sigma_px;
   outcome_.consistent = gate(correspondences, prior.camera_delta, prior.covariance, geometry, verdicts);
   const Eigen::Matrix<double, 6, 6> exact = Eigen::Matrix<double, 6, 6>::Zero();
 
@@ -192,6 +211,7 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
       ok = refined.ok && refined.motion.matrix().allFinite();
       if (!ok) break;
       motion = refined.motion;
+      measure_tracking_noise(correspondences, motion, geometry, verdicts);
       consistent = gate(correspondences, motion, exact, geometry, verdicts);
       ok = consistent >= params_.min_refine_tracks;
     }
@@ -202,6 +222,7 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
       outcome_.wrong = outcome_.tracks - outcome_.consistent;
       return;
     }
+    tracking_sigma_px_ = params_.tracking_sigma_px;
     outcome_.consistent = gate(correspondences, prior.camera_delta, prior.covariance, geometry, verdicts);
   }
 

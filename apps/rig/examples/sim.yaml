@@ -37,4 +37,4 @@ vo:
 
 filter:
   gate_sigmas: 3.0
-  min_gate_px: 2.0
+  min_gate_px: 1.0

@@ -100,6 +100,7 @@ void read_vo(YamlSection section, vo::OdometryParams& params) {
 void read_filter(YamlSection section, FilterConfig& filter) {
   vo::GateParams& gate = filter.gate;
   read_positive(section, "tracking_sigma_px", gate.tracking_sigma_px);
+  read_positive(section, "min_tracking_sigma_px", gate.min_tracking_sigma_px);
   read_positive(section, "disparity_sigma_px", gate.disparity_sigma_px);
   read_positive(section, "gate_sigmas", gate.gate_sigmas);
   read_at_least(section, "min_gate_px", gate.min_gate_px, 0.0);

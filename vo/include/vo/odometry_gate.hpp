@@ -35,10 +35,14 @@
 namespace ravon::vo {
 
 struct GateParams {
-  double tracking_sigma_px = 0.5;  // one image coordinate of a tracked or matched point
+  // One image coordinate of a tracked or matched point, for the coarse gate around the odometry. Around
+  // a motion vision confirmed, the gate uses the noise that motion's consistent tracks show, not below
+  // min_tracking_sigma_px.
+  double tracking_sigma_px = 0.5;
+  double min_tracking_sigma_px = 0.1;
   double disparity_sigma_px = 0.3;
   double gate_sigmas = 3.0;
-  double min_gate_px = 2.0;
+  double min_gate_px = 1.0;  // half the 2 px off the ego flow at which a track's flow counts as wrong
   // Pass 2
   bool refine = true;
   int min_refine_tracks = 12;
@@ -92,6 +96,11 @@ class OdometryGate : public TrackFilter {
            const Eigen::Matrix<double, 6, 6>& covariance, const StereoGeometry& geometry,
            std::span<TrackClass> verdicts) const;
   double mahalanobis2(const Eigen::Isometry3d& motion, const MotionPrior& prior) const;
+  // Sets tracking_sigma_px_ from the image residuals around `motion` of the tracks `verdicts` holds
+  // consistent (their median, as of a 2D Gaussian), for the next gate around that motion.
+  void measure_tracking_noise(std::span<const Correspondence> correspondences,
+                              const Eigen::Isometry3d& motion, const StereoGeometry& geometry,
+                              std::span<const TrackClass> verdicts);
   // The grid cells that the correspondences flagged in flags_ cover in the current image.
   Eigen::Isometry3d best_compatible_hypothesis(std::span<const Correspondence> correspondences,
                                                std::span<const TrackClass> verdicts, const MotionPrior& prior,
@@ -110,6 +119,8 @@ class OdometryGate : public TrackFilter {
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint32_t> candidates_;
   std::vector<TrackClass> scratch_;
+  std::vector<double> residuals_;
+  double tracking_sigma_px_ = 0;
   std::mt19937_64 rng_;
   std::vector<int> cells_;
 };
