@@ -116,19 +116,19 @@ TEST_F(GateTest, AroundTheConfirmedMotionTheGateFollowsTheNoiseTheTracksShow) {
   const MotionPrior prior = camera_prior(straight(0.3), test_vehicle_from_camera());
   // Precise tracks: the gate closes in and rejects flow that is only 2.2 px off.
   auto precise = static_scene(geometry, prior.camera_delta, 200, 8);
-  const auto slight = noisy_with_slight_disturbers(precise, geometry, 0.15, 9);
+  const auto precise_outliers = noisy_with_slight_disturbers(precise, geometry, 0.15, 9);
   std::vector<TrackClass> verdicts(precise.size());
   gate.classify(precise, prior, geometry, verdicts);
   ASSERT_TRUE(gate.outcome().refined);
-  Counts c = score(verdicts, slight);
+  Counts c = score(verdicts, precise_outliers);
   EXPECT_EQ(c.false_negative, 0);
   EXPECT_LE(c.false_positive, 2);
   // Noisy tracks: the gate opens instead of rejecting the static world's noise.
   auto noisy = static_scene(geometry, prior.camera_delta, 200, 8);
-  const auto unused = noisy_with_slight_disturbers(noisy, geometry, 0.6, 9);
+  const auto noisy_outliers = noisy_with_slight_disturbers(noisy, geometry, 0.6, 9);
   gate.classify(noisy, prior, geometry, verdicts);
   ASSERT_TRUE(gate.outcome().refined);
-  c = score(verdicts, unused);
+  c = score(verdicts, noisy_outliers);
   EXPECT_LE(c.false_positive, 8);  // of 150 static tracks
 }
 

@@ -10,12 +10,13 @@ namespace {
 using ravon::sweep::CellResult;
 using ravon::sweep::RunOptions;
 
-CellResult run(double coverage) {
+// track20, seed 1, at the quick tests' 320x240 unless told.
+CellResult run(double coverage, int width = 320, int height = 240) {
   const RunOptions options{.scenario = ravon::mocks::sim::Scenario::kTrack20,
                            .seed = 1,
                            .coverage = coverage,
-                           .width = 320,
-                           .height = 240,
+                           .width = width,
+                           .height = height,
                            .overlay_dir = {}};
   auto cell = ravon::sweep::run_cell(options);
   EXPECT_TRUE(cell) << (cell ? "" : cell.error().message);
@@ -71,15 +72,7 @@ TEST(SlipRegression, SpinningWheelsOnAStuckVehicleAreFlaggedWithoutFalseAlarmsAn
 }
 
 CellResult run_full_size(double coverage) {
-  const RunOptions options{.scenario = ravon::mocks::sim::Scenario::kTrack20,
-                           .seed = 1,
-                           .coverage = coverage,
-                           .width = 640,
-                           .height = 480,
-                           .overlay_dir = {}};
-  auto cell = ravon::sweep::run_cell(options);
-  EXPECT_TRUE(cell) << (cell ? "" : cell.error().message);
-  return cell ? *cell : CellResult{};
+  return run(coverage, 640, 480);
 }
 
 // The targets where they are met, at the sweep's full size (640x480). Steps where vision finds no
