@@ -11,6 +11,11 @@ function(ravon_target_defaults target)
   target_compile_options(${target} PRIVATE
     $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-array-bounds
     -Wno-stringop-overflow -Wno-stringop-overread -Wno-restrict>)
+  # GCC's -O2 vectorises only loops whose trip count it knows; the per-pixel loops (Harris response) need
+  # its dynamic cost model. Every target gets it, the precompiled header included: a target that uses the
+  # header takes its optimisation options from it, so the flag on one target alone is silently dropped.
+  # Vectorising reorders no arithmetic (no reductions without -ffast-math), so results stay bit-identical.
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)
   if(RAVON_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -18,6 +18,3 @@ ravon_add_library(NAME vo SOURCES
   src/temporal_tracker.cpp)
 target_link_libraries(ravon_vo PUBLIC ravon::hal Eigen3::Eigen opencv_core opencv_imgproc opencv_video
   opencv_calib3d)
-# GCC's -O2 vectorises only loops whose trip count it knows; the per-pixel loops (Harris response) need
-# its dynamic cost model. Vectorising reorders no arithmetic, so results stay bit-identical.
-target_compile_options(ravon_vo PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)
