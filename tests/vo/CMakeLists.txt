@@ -22,3 +22,6 @@ ravon_add_test(vo_data_tests SOURCES data_regression_test.cpp
 # Renders ~156 frames with Mesa's llvmpipe (~10 s in a normal build; label sim).
 ravon_add_test(vo_sim_tests SOURCES sim_track_test.cpp
   LINKS ravon::vo ravon::mocks_sim ravon_trajectory_tools LABELS sim)
+
+# The VO's own parallel chunks: the same result on one thread and on two (and under TSan, on real workers).
+ravon_add_test(vo_thread_tests SOURCES thread_count_test.cpp LINKS vo_test_synthetic ravon::vo LABELS threaded)

@@ -1,8 +1,10 @@
 #include "vo/pose_refiner.hpp"
 
 #include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
 
+#include "vo/parallel_chunks.hpp"
 #include "vo/rigid_solver.hpp"
 
 namespace ravon::vo {
@@ -34,10 +36,11 @@ Eigen::Vector3d residual(const StereoObservation& predicted, const StereoObserva
 struct Accumulator {
   Matrix7d h = Matrix7d::Zero();
   Vector7d b = Vector7d::Zero();
-  double cost = 0;
   double forward_sq = 0;
   int forward_count = 0;
 };
+
+constexpr int kChunks = 4;
 
 }  // namespace
 
@@ -65,49 +68,63 @@ RefineResult PoseRefiner::refine(std::span<const Correspondence> c, std::span<co
 
   const double huber = params_.huber_px;
   const double info = 1.0 / (params_.pixel_sigma_px * params_.pixel_sigma_px);
+  const double fb = geometry_.focal_baseline();
+  // The sums are split into a fixed number of chunks, added in order: the result is the same on any
+  // number of threads.
+  std::array<Accumulator, kChunks> chunks;
   Accumulator acc;
   for (int iteration = 0; iteration <= params_.iterations; ++iteration) {
-    acc = Accumulator{};
     const Eigen::Matrix3d r = motion.linear();
     const Eigen::Vector3d t = motion.translation();
-    auto add = [&](const Eigen::Vector3d& e, const Matrix3x7& j, bool forward) {
-      const double norm = e.norm();
-      const double w = norm <= huber ? 1.0 : huber / norm;
-      acc.h.noalias() += w * info * j.transpose() * j;
-      acc.b.noalias() += w * info * j.transpose() * e;
-      acc.cost += norm <= huber ? 0.5 * norm * norm : huber * (norm - 0.5 * huber);
-      if (forward) {
-        acc.forward_sq += norm * norm;
-        ++acc.forward_count;
+    const auto accumulate = [&](std::size_t begin, std::size_t end, Accumulator& sum) {
+      sum = Accumulator{};
+      auto add = [&](const Eigen::Vector3d& e, const Matrix3x7& j, bool forward) {
+        const double norm = e.norm();
+        const double w = norm <= huber ? 1.0 : huber / norm;
+        sum.h.noalias() += w * info * j.transpose() * j;
+        sum.b.noalias() += w * info * j.transpose() * e;
+        if (forward) {
+          sum.forward_sq += norm * norm;
+          ++sum.forward_count;
+        }
+      };
+      for (std::size_t i = begin; i < end; ++i) {
+        if (!inlier[i]) continue;
+        // Reference point into the current images.
+        const Eigen::Vector3d p = geometry_.triangulate(c[i].previous, offset);
+        const Eigen::Vector3d q = r * p + t;
+        if (p.z() > 0 && q.z() > 0) {
+          const Eigen::Matrix3d jp = projection_jacobian(geometry_, q);
+          Matrix3x7 j;
+          j.block<3, 3>(0, 0) = jp;
+          j.block<3, 3>(0, 3) = -jp * skew(q);
+          const double disparity = fb / p.z();
+          j.col(6) = jp * (r * (-p / disparity)) + Eigen::Vector3d(0, 0, 1);
+          add(residual(geometry_.project(q, offset), c[i].current), j, true);
+        }
+        // Current point into the reference images.
+        const Eigen::Vector3d pc = geometry_.triangulate(c[i].current, offset);
+        const Eigen::Vector3d s = r.transpose() * (pc - t);
+        if (pc.z() > 0 && s.z() > 0) {
+          const Eigen::Matrix3d jp = projection_jacobian(geometry_, s);
+          Matrix3x7 j;
+          j.block<3, 3>(0, 0) = -jp * r.transpose();
+          j.block<3, 3>(0, 3) = jp * r.transpose() * skew(pc);
+          const double disparity = fb / pc.z();
+          j.col(6) = jp * (r.transpose() * (-pc / disparity)) + Eigen::Vector3d(0, 0, 1);
+          add(residual(geometry_.project(s, offset), c[i].previous), j, false);
+        }
       }
     };
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      if (!inlier[i]) continue;
-      const double fb = geometry_.focal_baseline();
-      // Reference point into the current images.
-      const Eigen::Vector3d p = geometry_.triangulate(c[i].previous, offset);
-      const Eigen::Vector3d q = r * p + t;
-      if (p.z() > 0 && q.z() > 0) {
-        const Eigen::Matrix3d jp = projection_jacobian(geometry_, q);
-        Matrix3x7 j;
-        j.block<3, 3>(0, 0) = jp;
-        j.block<3, 3>(0, 3) = -jp * skew(q);
-        const double disparity = fb / p.z();
-        j.col(6) = jp * (r * (-p / disparity)) + Eigen::Vector3d(0, 0, 1);
-        add(residual(geometry_.project(q, offset), c[i].current), j, true);
-      }
-      // Current point into the reference images.
-      const Eigen::Vector3d pc = geometry_.triangulate(c[i].current, offset);
-      const Eigen::Vector3d s = r.transpose() * (pc - t);
-      if (pc.z() > 0 && s.z() > 0) {
-        const Eigen::Matrix3d jp = projection_jacobian(geometry_, s);
-        Matrix3x7 j;
-        j.block<3, 3>(0, 0) = -jp * r.transpose();
-        j.block<3, 3>(0, 3) = jp * r.transpose() * skew(pc);
-        const double disparity = fb / pc.z();
-        j.col(6) = jp * (r.transpose() * (-pc / disparity)) + Eigen::Vector3d(0, 0, 1);
-        add(residual(geometry_.project(s, offset), c[i].previous), j, false);
-      }
+    parallel_chunks(kChunks, [&](int k) {
+      accumulate(c.size() * k / kChunks, c.size() * (k + 1) / kChunks, chunks[static_cast<std::size_t>(k)]);
+    });
+    acc = Accumulator{};
+    for (const Accumulator& chunk : chunks) {
+      acc.h += chunk.h;
+      acc.b += chunk.b;
+      acc.forward_sq += chunk.forward_sq;
+      acc.forward_count += chunk.forward_count;
     }
     if (iteration == params_.iterations) break;
     Vector7d step = Vector7d::Zero();
@@ -125,7 +142,7 @@ RefineResult PoseRefiner::refine(std::span<const Correspondence> c, std::span<co
     update.translation() = step.head<3>();
     motion = update * motion;
     offset += step(6);
-    if (step.head<6>().norm() < 1e-10 && std::abs(step(6)) < 1e-8) {
+    if (step.head<6>().norm() < params_.converged_step && std::abs(step(6)) < params_.converged_offset_px) {
       iteration = params_.iterations - 1;  // converged: one more pass computes the final statistics
     }
   }

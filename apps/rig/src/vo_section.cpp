@@ -55,6 +55,8 @@ void read_ransac(YamlSection section, vo::RansacParams& p) {
 
 void read_refine(YamlSection section, vo::RefineParams& p) {
   read_at_least(section, "iterations", p.iterations, 0);
+  read_at_least(section, "converged_step", p.converged_step, 0.0);
+  read_at_least(section, "converged_offset_px", p.converged_offset_px, 0.0);
   read_positive(section, "huber_px", p.huber_px);
   read_positive(section, "pixel_sigma_px", p.pixel_sigma_px);
   section.optional("estimate_disparity_offset", p.estimate_disparity_offset);

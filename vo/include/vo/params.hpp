@@ -46,6 +46,10 @@ struct RansacParams {
 
 struct RefineParams {
   int iterations = 8;
+  // Stop once a step moves the pose less than this (metres plus radians): 1e-6 is a thousandth of what
+  // half a pixel of noise resolves at KITTI's range, so further steps change nothing that can be measured.
+  double converged_step = 1e-6;
+  double converged_offset_px = 1e-5;
   double huber_px = 1.0;
   double pixel_sigma_px = 0.5;
   bool estimate_disparity_offset = true;
