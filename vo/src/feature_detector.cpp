@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "vo/parallel_chunks.hpp"
+
 namespace ravon::vo {
 
 FeatureDetector::FeatureDetector(const DetectorParams& params, cv::Size image_size)
@@ -12,19 +14,28 @@ FeatureDetector::FeatureDetector(const DetectorParams& params, cv::Size image_si
   bucket_fill_.resize(static_cast<std::size_t>(bucket_count()));
   cell_count_.resize(static_cast<std::size_t>(cell_cols_ * cell_rows_));
   cell_points_.resize(cell_count_.size() * kPerCell);
-  candidates_.reserve(static_cast<std::size_t>(size_.area() / 8 + 1));
+  bucket_max_.resize(bucket_fill_.size());
+  bucket_candidates_.resize(bucket_fill_.size());
+  for (int b = 0; b < bucket_count(); ++b) {
+    bucket_candidates_[static_cast<std::size_t>(b)].reserve(
+        static_cast<std::size_t>(bucket_rect(b).area() / 4 + 1));
+  }
   response_ = cv::Mat::zeros(size_, CV_32F);
-  row_sums_.resize(static_cast<std::size_t>(9 * size_.width));
-  products_.resize(static_cast<std::size_t>(3 * size_.width));
+  scratch_.resize(static_cast<std::size_t>(params_.bucket_rows));
+  for (Scratch& scratch : scratch_) {
+    scratch.row_sums.resize(static_cast<std::size_t>(9 * size_.width));
+    scratch.products.resize(static_cast<std::size_t>(3 * size_.width));
+  }
 }
 
 void FeatureDetector::compute_response(const ImagePyramid& pyramid) {
   response_.setTo(0);
   const cv::Rect all(0, 0, size_.width, size_.height);
-  compute_response(pyramid, all, all);
+  compute_response(pyramid, all, all, scratch_.front());
 }
 
-float FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect area, cv::Rect max_area) {
+float FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect area, cv::Rect max_area,
+                                        Scratch& scratch) {
   // The pyramid stores image and derivative levels interleaved; [1] holds level 0's (Ix, Iy) as CV_16SC2.
   const cv::Mat& derivatives = pyramid.levels()[1];
   // Rows and columns one beyond `area` feed its 3x3 sums; the outermost image pixels stay 0.
@@ -37,7 +48,7 @@ float FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect ar
   // vo/CMakeLists.txt for GCC).
   auto sum_row = [&](int y, float* out) {
     const short* d = derivatives.ptr<short>(y) + 2 * x0;
-    float* xx = products_.data();
+    float* xx = scratch.products.data();
     float* xy = xx + n;
     float* yy = xy + n;
     for (int i = 0; i < n; ++i) {
@@ -47,14 +58,14 @@ float FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect ar
       yy[i] = iy * iy;
     }
     for (int c = 0; c < 3; ++c) {
-      const float* in = products_.data() + c * n;
+      const float* in = scratch.products.data() + c * n;
       float* o = out + c * n;
       for (int i = 1; i < n - 1; ++i) o[i] = in[i - 1] + in[i] + in[i + 1];
     }
   };
   float strongest = 0;
   const std::size_t stride = static_cast<std::size_t>(3 * n);
-  auto row = [&](int y) { return row_sums_.data() + static_cast<std::size_t>(y % 3) * stride; };
+  auto row = [&](int y) { return scratch.row_sums.data() + static_cast<std::size_t>(y % 3) * stride; };
   sum_row(y0, row(y0));
   sum_row(y0 + 1, row(y0 + 1));
   for (int y = y0 + 1; y < y1 - 1; ++y) {
@@ -124,10 +135,11 @@ void FeatureDetector::take(cv::Point2f p) {
     cell_points_[static_cast<std::size_t>(cell * kPerCell + cell_count_[cell]++)] = p;
 }
 
-void FeatureDetector::fill_bucket(int bucket, int wanted, float threshold, std::vector<cv::Point2f>& points) {
+void FeatureDetector::shortlist(int bucket, int wanted, float threshold) {
   const cv::Rect area = bucket_rect(bucket);
   const int x0 = area.x, x1 = area.x + area.width, y0 = area.y, y1 = area.y + area.height;
-  candidates_.clear();
+  std::vector<Candidate>& candidates = bucket_candidates_[static_cast<std::size_t>(bucket)];
+  candidates.clear();
   for (int y = y0; y < y1; ++y) {
     const float* above = response_.ptr<float>(y - 1);
     const float* here = response_.ptr<float>(y);
@@ -138,21 +150,36 @@ void FeatureDetector::fill_bucket(int bucket, int wanted, float threshold, std::
           r < above[x + 1] || r <= below[x - 1] || r <= below[x] || r <= below[x + 1]) {
         continue;
       }
-      candidates_.push_back({r, cv::Point2f(static_cast<float>(x), static_cast<float>(y))});
+      candidates.push_back({r, cv::Point2f(static_cast<float>(x), static_cast<float>(y))});
     }
   }
   // Only the strongest few can be taken; a few spares cover those too close to existing features.
   const auto stronger = [](const Candidate& a, const Candidate& b) { return a.response > b.response; };
-  const std::size_t shortlist = std::min(candidates_.size(), static_cast<std::size_t>(8 * wanted + 16));
-  std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(shortlist),
-                    candidates_.end(), stronger);
-  candidates_.resize(shortlist);
-  for (const Candidate& c : candidates_) {
+  const std::size_t kept = std::min(candidates.size(), static_cast<std::size_t>(8 * wanted + 16));
+  std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(kept),
+                    candidates.end(), stronger);
+  candidates.resize(kept);
+}
+
+void FeatureDetector::take_from_shortlist(int bucket, int wanted, std::vector<cv::Point2f>& points) {
+  for (const Candidate& c : bucket_candidates_[static_cast<std::size_t>(bucket)]) {
     if (wanted == 0) break;
     if (!far_from_taken(c.position)) continue;
     take(c.position);
     points.push_back(c.position);
     --wanted;
+  }
+}
+
+template <typename Body>
+void FeatureDetector::for_wanting_buckets(const Body& body) {
+  for (int parity = 0; parity < 2; ++parity) {
+    parallel_chunks((params_.bucket_rows + 1 - parity) / 2, [&](int k) {
+      const int row = 2 * k + parity;
+      for (int b = row * params_.bucket_cols; b < (row + 1) * params_.bucket_cols; ++b) {
+        if (bucket_fill_[static_cast<std::size_t>(b)] < params_.features_per_bucket) body(row, b);
+      }
+    });
   }
 }
 
@@ -168,21 +195,24 @@ int FeatureDetector::refill(const ImagePyramid& pyramid, std::vector<cv::Point2f
   if (!any_wanted) return 0;
 
   // The response only where buckets want corners; the threshold is relative to the strongest there.
-  double max_response = 0;
-  for (int b = 0; b < bucket_count(); ++b) {
-    if (bucket_fill_[static_cast<std::size_t>(b)] >= params_.features_per_bucket) continue;
+  std::fill(bucket_max_.begin(), bucket_max_.end(), 0.0f);
+  for_wanting_buckets([&](int row, int b) {
     const cv::Rect area = bucket_rect(b);
     // One pixel more on each side, for the local-maximum test at the bucket's edge.
-    const float bucket_max =
-        compute_response(pyramid, cv::Rect(area.x - 1, area.y - 1, area.width + 2, area.height + 2), area);
-    max_response = std::max(max_response, static_cast<double>(bucket_max));
-  }
+    bucket_max_[static_cast<std::size_t>(b)] =
+        compute_response(pyramid, cv::Rect(area.x - 1, area.y - 1, area.width + 2, area.height + 2), area,
+                         scratch_[static_cast<std::size_t>(row)]);
+  });
+  const float max_response = *std::max_element(bucket_max_.begin(), bucket_max_.end());
   if (!(max_response > 0)) return 0;
-  const float threshold = static_cast<float>(max_response * params_.quality_level);
+  const float threshold = static_cast<float>(static_cast<double>(max_response) * params_.quality_level);
+  for_wanting_buckets([&](int, int b) {
+    shortlist(b, params_.features_per_bucket - bucket_fill_[static_cast<std::size_t>(b)], threshold);
+  });
   const std::size_t before = points.size();
   for (int b = 0; b < bucket_count(); ++b) {
     const int wanted = params_.features_per_bucket - bucket_fill_[static_cast<std::size_t>(b)];
-    if (wanted > 0) fill_bucket(b, wanted, threshold, points);
+    if (wanted > 0) take_from_shortlist(b, wanted, points);
   }
   return static_cast<int>(points.size() - before);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vo/hal_transform.hpp"
+#include "vo/parallel_chunks.hpp"
 
 namespace ravon::vo {
 namespace {
@@ -145,8 +146,13 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
     right_ = right_gain_;
   }
   report_.times.rectify_ms = ms_since(mark);
-  left_pyramid_.build(left_, params_.tracker);
-  right_pyramid_.build(right_, params_.tracker);
+  parallel_chunks(2, [&](int k) {
+    if (k == 0) {
+      left_pyramid_.build(left_, params_.tracker);
+    } else {
+      right_pyramid_.build(right_, params_.tracker);
+    }
+  });
   report_.times.pyramid_ms = ms_since(mark);
 
   if (!has_keyframe_) {

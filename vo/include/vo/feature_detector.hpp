@@ -33,12 +33,24 @@ class FeatureDetector {
     float response;
     cv::Point2f position;
   };
+  // Working rows for one thread's response computation.
+  struct Scratch {
+    std::vector<float> row_sums;  // three rows of horizontally summed Ix^2, IxIy, Iy^2
+    std::vector<float> products;  // one row of Ix^2, IxIy, Iy^2
+  };
   bool far_from_taken(cv::Point2f p) const;
   void take(cv::Point2f p);
   // Fills response_ over `area` and returns the strongest response inside `max_area` (0 when none is
   // positive).
-  float compute_response(const ImagePyramid& pyramid, cv::Rect area, cv::Rect max_area);
-  void fill_bucket(int bucket, int wanted, float threshold, std::vector<cv::Point2f>& points);
+  float compute_response(const ImagePyramid& pyramid, cv::Rect area, cv::Rect max_area, Scratch& scratch);
+  // The response's local maxima above `threshold` in a bucket, the strongest first: enough of them for
+  // `wanted` corners and a few spares.
+  void shortlist(int bucket, int wanted, float threshold);
+  void take_from_shortlist(int bucket, int wanted, std::vector<cv::Point2f>& points);
+  // Runs body(bucket) for every bucket that wants corners, bucket rows in parallel. Neighbouring rows'
+  // work overlaps by a pixel row, so even and odd rows take turns.
+  template <typename Body>
+  void for_wanting_buckets(const Body& body);
 
   static constexpr int kPerCell = 4;
   DetectorParams params_;
@@ -47,10 +59,10 @@ class FeatureDetector {
   cv::Mat response_;
   std::vector<int> bucket_fill_;
   std::vector<int> cell_count_;
-  std::vector<cv::Point2f> cell_points_;  // kPerCell slots per cell
-  std::vector<Candidate> candidates_;
-  std::vector<float> row_sums_;  // three rows of horizontally summed Ix^2, IxIy, Iy^2
-  std::vector<float> products_;  // one row of Ix^2, IxIy, Iy^2
+  std::vector<cv::Point2f> cell_points_;                   // kPerCell slots per cell
+  std::vector<float> bucket_max_;                          // the strongest response in each bucket
+  std::vector<std::vector<Candidate>> bucket_candidates_;  // each bucket's shortlist
+  std::vector<Scratch> scratch_;                           // one per bucket row
 };
 
 }  // namespace ravon::vo
