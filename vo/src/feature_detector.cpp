@@ -45,7 +45,7 @@ float FeatureDetector::compute_response(const ImagePyramid& pyramid, cv::Rect ar
   const int n = x1 - x0;
   const float k = static_cast<float>(params_.harris_k);
   // Per row: the tensor products, then their horizontal 3-sums (plain loops, so they vectorise: see
-  // vo/CMakeLists.txt for GCC).
+  // cmake/RavonTargetDefaults.cmake for GCC).
   auto sum_row = [&](int y, float* out) {
     const short* d = derivatives.ptr<short>(y) + 2 * x0;
     float* xx = scratch.products.data();
