@@ -7,6 +7,7 @@ ravon_add_library(NAME vo SOURCES
   src/flow_prediction.cpp
   src/frame_report.cpp
   src/image_pyramid.cpp
+  src/lucas_kanade.cpp
   src/odometry_delta.cpp
   src/odometry_gate.cpp
   src/pose_refiner.cpp

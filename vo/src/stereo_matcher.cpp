@@ -2,13 +2,11 @@
 
 #include <cmath>
 
-#include "vo/temporal_tracker.hpp"
-
 namespace ravon::vo {
 
 StereoMatcher::StereoMatcher(const StereoParams& params, const TrackerParams& tracker,
                              const StereoGeometry& geometry)
-    : params_(params), tracker_(tracker), geometry_(geometry) {}
+    : params_(params), tracker_(tracker), geometry_(geometry), lk_(tracker) {}
 
 double StereoMatcher::depth_sigma(double depth) const {
   return depth * depth / geometry_.focal_baseline() * params_.disparity_sigma_px;
@@ -27,10 +25,9 @@ void StereoMatcher::match(const ImagePyramid& left, const ImagePyramid& right,
     all_guessed = all_guessed && guess > 0;
     right_[i] = left_points[i] - cv::Point2f(guess, 0);
   }
-  run_lk(left, right, left_points, right_, ok, error_, tracker_,
-         all_guessed ? tracker_.guided_levels : tracker_.levels);
+  lk_.run(left, right, left_points, right_, ok, all_guessed ? tracker_.guided_levels : tracker_.levels);
   back_.assign(left_points.begin(), left_points.end());
-  run_lk(right, left, right_, back_, back_ok_, error_, tracker_, tracker_.check_levels);
+  lk_.run(right, left, right_, back_, back_ok_, tracker_.check_levels);
 
   const double near = params_.min_depth_baselines * geometry_.baseline;
   const double far = params_.max_depth_baselines * geometry_.baseline;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vo/image_pyramid.hpp"
+#include "vo/lucas_kanade.hpp"
 #include "vo/params.hpp"
 #include "vo/stereo_geometry.hpp"
 
@@ -29,9 +30,9 @@ class StereoMatcher {
   StereoParams params_;
   TrackerParams tracker_;
   StereoGeometry geometry_;
+  LucasKanade lk_;
   std::vector<cv::Point2f> right_, back_;
   std::vector<std::uint8_t> back_ok_;
-  std::vector<float> error_;
 };
 
 }  // namespace ravon::vo

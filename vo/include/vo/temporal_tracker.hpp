@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "vo/image_pyramid.hpp"
+#include "vo/lucas_kanade.hpp"
 #include "vo/params.hpp"
 
 namespace ravon::vo {
 
 class TemporalTracker {
  public:
-  explicit TemporalTracker(const TrackerParams& params) : params_(params) {}
+  explicit TemporalTracker(const TrackerParams& params) : params_(params), lk_(params) {}
 
   // Tracks `from` (in `previous`) into `current`. `initial` is empty, or holds one starting position per
   // point. Writes the tracked positions to `to` and 1/0 per point to `ok`. `levels` < 0 searches the
@@ -24,14 +25,9 @@ class TemporalTracker {
 
  private:
   TrackerParams params_;
+  LucasKanade lk_;
   std::vector<cv::Point2f> back_;
   std::vector<std::uint8_t> back_ok_;
-  std::vector<float> error_;
 };
-
-// Runs OpenCV's LK into `to` (which holds the starting positions on entry), reusing the buffers.
-void run_lk(const ImagePyramid& from_pyramid, const ImagePyramid& to_pyramid,
-            std::span<const cv::Point2f> from, std::vector<cv::Point2f>& to, std::vector<std::uint8_t>& ok,
-            std::vector<float>& error, const TrackerParams& params, int max_level);
 
 }  // namespace ravon::vo
