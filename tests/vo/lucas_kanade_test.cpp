@@ -28,8 +28,7 @@ TEST(LucasKanade, EveryCallOnOneTrackerGivesWhatOpenCvsFreeFunctionGives) {
   ASSERT_GT(from.size(), 100u);
 
   Result reference{from, {}};
-  std::vector<float> error;
-  cv::calcOpticalFlowPyrLK(a.levels(), b.levels(), from, reference.to, reference.ok, error,
+  cv::calcOpticalFlowPyrLK(a.levels(), b.levels(), from, reference.to, reference.ok, cv::noArray(),
                            cv::Size(params.window_px, params.window_px), params.levels,
                            cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
                                             params.max_iterations, params.epsilon),
