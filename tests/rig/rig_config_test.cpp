@@ -74,6 +74,15 @@ TEST(ParseRig, EveryProblemIsReportedTogether) {
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 2) << message;
 }
 
+TEST(ParseRig, TheGatesSampleBudgetIsReadAndAConfidenceAboveOneRefused) {
+  auto rig = parse(std::string(kMinimal) + "filter:\n  hypotheses: 150\n  max_hypotheses: 600\n");
+  ASSERT_TRUE(rig) << rig.error().message;
+  EXPECT_EQ(rig->filter.gate.hypotheses, 150);
+  EXPECT_EQ(rig->filter.gate.max_hypotheses, 600);
+  EXPECT_THAT(error_of(std::string(kMinimal) + "filter:\n  hypothesis_confidence: 1.5\n"),
+              HasSubstr("rig.yaml:7:26: filter.hypothesis_confidence: must lie in [0, 1], got 1.5"));
+}
+
 TEST(ParseRig, GeometryRefusedByWheelGeometryValidateIsReportedAtTheWheelsKey) {
   const std::string message = error_of(
       "source:\n  kind: sim\n  scenario: track20\ncan:\n  backend: mock\n"

@@ -38,6 +38,7 @@ OdometryGate::OdometryGate(const GateParams& gate, const OdometryParams& odometr
       2;
   flags_.reserve(capacity);
   candidates_.reserve(capacity);
+  ranked_.reserve(capacity);
   scratch_.reserve(capacity);
   residuals_.reserve(capacity);
   cells_.reserve(static_cast<std::size_t>(gate.distrust_grid * gate.distrust_grid));
@@ -98,15 +99,35 @@ double OdometryGate::mahalanobis2(const Eigen::Isometry3d& motion, const MotionP
   return xi.dot(prior.covariance.ldlt().solve(xi));
 }
 
+int OdometryGate::enough_hypotheses(int support, std::size_t candidates) const {
+  // As in adaptive RANSAC: enough draws that one sample of three tracks from the best support found so far
+  // came up with the given confidence, between the budget and its ceiling.
+  const double share = std::clamp(static_cast<double>(std::max(support, params_.min_refine_tracks)) /
+                                      static_cast<double>(std::max<std::size_t>(candidates, 1)),
+                                  1e-3, 1.0);
+  const double miss = 1.0 - share * share * share;
+  const double needed = miss <= 0 ? 0 : std::log(1.0 - params_.hypothesis_confidence) / std::log(miss);
+  const int wanted = static_cast<int>(std::min<double>(params_.max_hypotheses, std::ceil(needed)));
+  return std::max(params_.hypotheses, wanted);
+}
+
 Eigen::Isometry3d OdometryGate::best_compatible_hypothesis(std::span<const Correspondence> correspondences,
                                                            std::span<const TrackClass> verdicts,
                                                            const MotionPrior& prior,
                                                            const StereoGeometry& geometry) {
-  candidates_.clear();
-  for (std::size_t k = 0; k < correspondences.size(); ++k) {
-    if (verdicts[k] == TrackClass::kConsistent) candidates_.push_back(static_cast<std::uint32_t>(k));
-  }
   const double threshold2 = params_.hypothesis_inlier_px * params_.hypothesis_inlier_px;
+  // Samples are drawn first among the tracks nearest the odometry's prediction, then from ever more of
+  // them (as PROSAC does): at high disturber coverage a uniform draw rarely picks three static tracks.
+  ranked_.clear();
+  for (std::size_t k = 0; k < correspondences.size(); ++k) {
+    if (verdicts[k] != TrackClass::kConsistent) continue;
+    ranked_.push_back({reprojection_error2(geometry, correspondences[k], prior.camera_delta, 0,
+                                           std::numeric_limits<double>::max()),
+                       static_cast<std::uint32_t>(k)});
+  }
+  std::sort(ranked_.begin(), ranked_.end());
+  candidates_.clear();
+  for (const auto& [error2, k] : ranked_) candidates_.push_back(k);
   const auto fits = [&](std::uint32_t k, const Eigen::Isometry3d& motion) {
     return reprojection_error2(geometry, correspondences[k], motion, 0, 4 * threshold2) <= threshold2;
   };
@@ -119,10 +140,16 @@ Eigen::Isometry3d OdometryGate::best_compatible_hypothesis(std::span<const Corre
   flags_.assign(correspondences.size(), 0);
   for (int cluster = 0; cluster < params_.max_clusters; ++cluster) {
     if (candidates_.size() < static_cast<std::size_t>(std::max(3, params_.min_refine_tracks))) break;
-    std::uniform_int_distribution<std::size_t> pick(0, candidates_.size() - 1);
     Eigen::Isometry3d top = prior.camera_delta;
     int top_support = 0;
-    for (int h = 0; h < params_.hypotheses; ++h) {
+    // The first samples come from the smallest set that could confirm a motion.
+    const std::size_t first_pool =
+        std::min(candidates_.size(), static_cast<std::size_t>(params_.min_refine_tracks));
+    for (int h = 0; h < enough_hypotheses(top_support, candidates_.size()); ++h) {
+      const std::size_t growth = static_cast<std::size_t>(std::min(h + 1, params_.hypotheses));
+      const std::size_t pool =
+          std::max(first_pool, candidates_.size() * growth / static_cast<std::size_t>(params_.hypotheses));
+      std::uniform_int_distribution<std::size_t> pick(0, pool - 1);
       std::array<Eigen::Vector3d, 3> from, to;
       for (int j = 0; j < 3; ++j) {
         const Correspondence& c = correspondences[candidates_[pick(rng_)]];

@@ -108,6 +108,9 @@ void read_filter(YamlSection section, FilterConfig& filter) {
   read_at_least(section, "min_gate_px", gate.min_gate_px, 0.0);
   section.optional("refine", gate.refine);
   read_at_least(section, "min_refine_tracks", gate.min_refine_tracks, 3);
+  read_positive(section, "hypotheses", gate.hypotheses);
+  read_positive(section, "max_hypotheses", gate.max_hypotheses);
+  read_fraction(section, "hypothesis_confidence", gate.hypothesis_confidence);
   read_positive(section, "max_refine_mahalanobis2", gate.max_refine_mahalanobis2);
   read_fraction(section, "distrust_max_consistent_fraction", gate.distrust_max_consistent_fraction);
   read_at_least(section, "distrust_min_consensus", gate.distrust_min_consensus, 3);

@@ -9,10 +9,11 @@
 //    tracking noise.
 // 2. Odometry-anchored refinement: the coarse gate's tracks can hold the static world and disturbers slow
 //    enough to fit the odometry's slack, each a rigid motion. They are peeled off one by one (the best
-//    supported 3-point motion the prior allows, among the tracks left), and the one most probable under the
-//    prior, log(support) - m2/2, is refined on its support; if it stays within the prior's uncertainty every
-//    track is gated again around it with only the tracking and depth noise. Planar odometry cannot see the
-//    pitch and roll of rough ground; this pass removes that slack from the gate.
+//    supported 3-point motion the prior allows, among the tracks left; samples drawn from the tracks nearest
+//    the prediction first, and more of them while the best support is a small share), and the one most
+//    probable under the prior, log(support) - m2/2, is refined on its support; if it stays within the prior's
+//    uncertainty every track is gated again around it with only the tracking and depth noise. Planar odometry
+//    cannot see the pitch and roll of rough ground; this pass removes that slack from the gate.
 // 3. Distrust: when pass 2 cannot confirm the odometry (the coarse gate accepted too few tracks, or their
 //    motion lies outside the odometry's uncertainty), a vision-only preemptive RANSAC looks for the motion
 //    most tracks agree on. If that consensus is large, spread over the image, at least
@@ -25,6 +26,7 @@
 #include <cstdint>
 #include <random>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "vo/params.hpp"
@@ -49,6 +51,8 @@ struct GateParams {
   int refine_passes = 3;
   // Pass 2's 3-point hypotheses (closed form, from the coarse gate's tracks) per peeled motion.
   int hypotheses = 200;
+  int max_hypotheses = 1000;            // drawn while the best support found is a small share
+  double hypothesis_confidence = 0.99;  // of drawing one sample from that support alone
   double hypothesis_inlier_px = 2.0;
   std::uint64_t seed = 7;
   int max_clusters = 4;  // rigid motions peeled off the coarse gate's tracks (the world and disturbers)
@@ -101,6 +105,8 @@ class OdometryGate : public TrackFilter {
   void measure_tracking_noise(std::span<const Correspondence> correspondences,
                               const Eigen::Isometry3d& motion, const StereoGeometry& geometry,
                               std::span<const TrackClass> verdicts);
+  // How many 3-track samples to draw when the best found so far is supported by `support` of `candidates`.
+  int enough_hypotheses(int support, std::size_t candidates) const;
   // The grid cells that the correspondences flagged in flags_ cover in the current image.
   Eigen::Isometry3d best_compatible_hypothesis(std::span<const Correspondence> correspondences,
                                                std::span<const TrackClass> verdicts, const MotionPrior& prior,
@@ -118,6 +124,7 @@ class OdometryGate : public TrackFilter {
   Eigen::Isometry3d ego_motion_;  // the motion pass 2 confirmed, else the prior's
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint32_t> candidates_;
+  std::vector<std::pair<double, std::uint32_t>> ranked_;  // candidates and their error under the prior
   std::vector<TrackClass> scratch_;
   std::vector<double> residuals_;
   double tracking_sigma_px_ = 0;
