@@ -91,8 +91,9 @@ TEST(SweepIssueTargets, At25PercentTheGateFindsTheWrongFlowAt60NothingFails) {
 }
 
 // The issue asks for <= 1 % at 40 %; over seeds 1-3 the drift is 1.2, 1.4 and 4.0 %. What is asserted is the
-// median below 1.5 %: a gate that loses the static world under a large disturber and trusts the disturber
-// instead (as before pass 2 drew more samples where the world's share is small) drifts 6-11 % on seeds 2-3.
+// median below 1.5 %. A gate that loses the static world under a large disturber and follows the disturber
+// instead, as this one did before pass 2 sampled nearest the prediction first and drew more samples where
+// the world's share is small, drifts 6-11 % on seeds 2-3.
 TEST(SweepIssueTargets, At40PercentTheMedianDriftOfThreeSeedsStaysBelowOneAndAHalfPercent) {
   std::array<double, 3> drift{};
   for (std::uint64_t seed = 1; seed <= drift.size(); ++seed) {
