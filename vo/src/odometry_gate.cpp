@@ -145,7 +145,8 @@ Eigen::Isometry3d OdometryGate::best_compatible_hypothesis(std::span<const Corre
     // The first samples come from the smallest set that could confirm a motion.
     const std::size_t first_pool =
         std::min(candidates_.size(), static_cast<std::size_t>(params_.min_refine_tracks));
-    for (int h = 0; h < enough_hypotheses(top_support, candidates_.size()); ++h) {
+    int budget = enough_hypotheses(top_support, candidates_.size());
+    for (int h = 0; h < budget; ++h) {
       const std::size_t growth = static_cast<std::size_t>(std::min(h + 1, params_.hypotheses));
       const std::size_t pool =
           std::max(first_pool, candidates_.size() * growth / static_cast<std::size_t>(params_.hypotheses));
@@ -163,6 +164,7 @@ Eigen::Isometry3d OdometryGate::best_compatible_hypothesis(std::span<const Corre
       for (const std::uint32_t k : candidates_) n += fits(k, motion) ? 1 : 0;
       if (n > top_support) {
         top_support = n;
+        budget = enough_hypotheses(top_support, candidates_.size());
         top = motion;
       }
     }

@@ -49,7 +49,8 @@ struct GateParams {
   bool refine = true;
   int min_refine_tracks = 12;
   int refine_passes = 3;
-  // Pass 2's 3-point hypotheses (closed form, from the coarse gate's tracks) per peeled motion.
+  // Pass 2's 3-point hypotheses (closed form, from the coarse gate's tracks) per peeled motion, at least;
+  // over these the sampling pool grows from the tracks nearest the prediction to all of them.
   int hypotheses = 200;
   int max_hypotheses = 1000;            // drawn while the best support found is a small share
   double hypothesis_confidence = 0.99;  // of drawing one sample from that support alone
