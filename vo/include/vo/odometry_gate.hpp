@@ -108,13 +108,15 @@ class OdometryGate : public TrackFilter {
                               std::span<const TrackClass> verdicts);
   // How many 3-track samples to draw when the best found so far is supported by `support` of `candidates`.
   int enough_hypotheses(int support, std::size_t candidates) const;
-  // The grid cells that the correspondences flagged in flags_ cover in the current image.
+  // The rigid motion, among those the coarse gate's tracks support, most probable under the prior; the
+  // prior's own motion when none inside its bound has min_refine_tracks supporting tracks.
   Eigen::Isometry3d best_compatible_hypothesis(std::span<const Correspondence> correspondences,
                                                std::span<const TrackClass> verdicts, const MotionPrior& prior,
                                                const StereoGeometry& geometry);
   // The consensus in flags_ against the tracks that the odometry's motion explains without slack.
   bool consensus_outweighs_prior(std::span<const Correspondence> correspondences, const MotionPrior& prior,
                                  const StereoGeometry& geometry);
+  // The grid cells that the correspondences flagged in flags_ cover in the current image.
   int spread_cells(std::span<const Correspondence> correspondences, const StereoGeometry& geometry);
 
   GateParams params_;
