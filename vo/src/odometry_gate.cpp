@@ -268,6 +268,8 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
       outcome_.consensus_cells = spread_cells(correspondences, geometry);
       const bool large = outcome_.rejected_consensus >= params_.distrust_min_consensus &&
                          outcome_.consensus_cells >= params_.distrust_min_cells;
+      outcome_.consensus_found = true;
+      outcome_.consensus_large = large;
       if (large && mahalanobis2(consensus.motion, prior) <= params_.max_refine_mahalanobis2) {
         // The odometry confirms the vision consensus: gate tightly around it.
         outcome_.refined = true;
@@ -288,12 +290,10 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
 std::optional<Eigen::Isometry3d> OdometryGate::overrule(const Eigen::Isometry3d* estimated) const {
   if (!outcome_.prior_trusted) return std::nullopt;
   if (estimated == nullptr) return ego_motion_;
-  // Only a motion that vision and odometry agreed on may overrule vision: the odometry alone can be
-  // wrong by less than the distrust can see (a slipping wheel).
-  if (!outcome_.refined || mahalanobis2(*estimated, prior_) <= params_.max_refine_mahalanobis2) {
-    return std::nullopt;
-  }
-  return ego_motion_;
+  if (mahalanobis2(*estimated, prior_) <= params_.max_refine_mahalanobis2) return std::nullopt;
+  const bool bunched_consensus = outcome_.consensus_found && !outcome_.consensus_large;
+  if (outcome_.refined || bunched_consensus) return ego_motion_;
+  return std::nullopt;
 }
 
 }  // namespace ravon::vo

@@ -74,8 +74,10 @@ struct GateOutcome {
   int wrong = 0;
   bool refined = false;
   bool prior_trusted = true;
-  int rejected_consensus = 0;  // the vision-only consensus, where pass 2 could not confirm the odometry
-  int consensus_cells = 0;     // grid cells it covers
+  int rejected_consensus = 0;    // the vision-only consensus, where pass 2 could not confirm the odometry
+  int consensus_cells = 0;       // grid cells it covers
+  bool consensus_found = false;  // the two counts above hold one
+  bool consensus_large = false;  // at least distrust_min_consensus tracks over distrust_min_cells cells
 };
 
 class OdometryGate : public TrackFilter {
@@ -88,8 +90,10 @@ class OdometryGate : public TrackFilter {
   // With a trusted prior: where vision found no pose, the motion pass 2 confirmed, or else the odometry's
   // own, carries the step. Where pass 2 confirmed a motion, the pose estimated on the consistent tracks
   // must lie within the prior's uncertainty (max_refine_mahalanobis2); one outside it rests on disturbers
-  // that slipped through or on too few tracks, and the confirmed motion replaces it. The odometry alone
-  // never replaces a vision pose: a slipping wheel can be wrong by less than the distrust sees.
+  // that slipped through or on too few tracks, and the confirmed motion replaces it. Without a confirmed
+  // motion the odometry's own replaces such a pose only where vision's consensus was small or bunched in a
+  // few cells (a disturber). A large, spread consensus is the world's: a slipping wheel can be wrong by
+  // less than the distrust sees, and vision keeps its pose.
   std::optional<Eigen::Isometry3d> overrule(const Eigen::Isometry3d* estimated) const override;
   const GateOutcome& outcome() const { return outcome_; }
   const GateParams& params() const { return params_; }
