@@ -90,7 +90,7 @@ TEST(SweepIssueTargets, At25PercentTheGateFindsTheWrongFlowAt60NothingFails) {
   EXPECT_EQ(run_full_size(0.60).on.failures, 0);
 }
 
-// The issue asks for <= 1 % at 40 %; over seeds 1-3 the drift is 1.2, 1.4 and 4.0 %. What is asserted is the
+// The issue asks for <= 1 % at 40 %; over seeds 1-3 the drift is 0.9, 1.4 and 3.9 %. What is asserted is the
 // median below 1.5 %. A gate that loses the static world under a large disturber and follows the disturber
 // instead, as this one did before pass 2 sampled nearest the prediction first and drew more samples where
 // the world's share is small, drifts 6-11 % on seeds 2-3.
