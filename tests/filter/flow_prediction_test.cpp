@@ -39,6 +39,16 @@ TEST(CameraPrior, TurningLeftMovesAPointAheadToTheRight) {
   EXPECT_NEAR(p.observation.v, 239.5, 1e-9);
 }
 
+TEST(CameraPrior, TheWheelsErrorDirectionsAreTheForwardDistanceAndTheYaw) {
+  Eigen::Isometry3d camera_at_vehicle_origin = test_vehicle_from_camera();
+  camera_at_vehicle_origin.translation().setZero();
+  const MotionPrior prior = camera_prior(OdometryDelta{}, camera_at_vehicle_origin);
+  Eigen::Matrix<double, 6, 2> expected = Eigen::Matrix<double, 6, 2>::Zero();
+  expected(2, 0) = -1;  // further forward: points come closer along the optical axis
+  expected(4, 1) = 1;   // more yaw to the left: the world turns about the camera's y axis (down)
+  EXPECT_LT((prior.wheel_directions - expected).norm(), 1e-6) << prior.wheel_directions;
+}
+
 TEST(FlowPrediction, PredictsTheLeftPixelAndTheDisparityAtT) {
   OdometryDelta delta;
   delta.forward_m = 1.0;

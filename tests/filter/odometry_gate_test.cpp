@@ -255,13 +255,11 @@ TEST_F(GateTest, APoseOutsideTheTrustedPriorsUncertaintyIsOverruledByTheConfirme
   EXPECT_FALSE(gate.overrule(nullptr));
 }
 
-TEST_F(GateTest, APoseOnADisturberBunchedInOneCornerIsOverruledByTheOdometryASpreadOneIsNot) {
-  // Too few static tracks for pass 2 to confirm a motion; vision's pose follows an object that moves 0.4 m
-  // sideways, far outside the odometry's uncertainty.
+TEST_F(GateTest, TheOdometryOverrulesAPoseOnABunchedOrSlidingConsensusButNotOnWhatWrongWheelsExplain) {
+  // Too few static tracks for pass 2 to confirm a motion; 52 tracks share another motion, far outside the
+  // odometry's uncertainty, on which vision's pose rests.
   const MotionPrior prior = camera_prior(straight(0.3), test_vehicle_from_camera());
-  Eigen::Isometry3d object_motion = prior.camera_delta;
-  object_motion.translation() += Eigen::Vector3d(0.4, 0, 0);
-  const auto scene = [&](double u_max, double v_max, std::uint64_t seed) {
+  const auto scene = [&](const Eigen::Isometry3d& motion, double u_max, double v_max, std::uint64_t seed) {
     auto tracks = static_scene(geometry, prior.camera_delta, 8, seed);
     std::mt19937_64 rng(seed + 1);
     std::uniform_real_distribution<double> u(20, u_max), v(20, v_max);
@@ -271,29 +269,40 @@ TEST_F(GateTest, APoseOnADisturberBunchedInOneCornerIsOverruledByTheOdometryASpr
       const double pu = u(rng);
       const Eigen::Vector3d p((pu - geometry.cx) * depth / geometry.fx,
                               (pv - geometry.cy) * depth / geometry.fy, depth);
-      tracks.push_back(observe(geometry, p, object_motion, static_cast<std::uint32_t>(tracks.size())));
+      tracks.push_back(observe(geometry, p, motion, static_cast<std::uint32_t>(tracks.size())));
     }
     return tracks;
   };
+  Eigen::Isometry3d sideways = prior.camera_delta;
+  sideways.translation() += Eigen::Vector3d(0.4, 0, 0);
   std::vector<TrackClass> verdicts(60);
+  const auto odometry_carries = [&](const Eigen::Isometry3d& estimated) {
+    const auto replaced = gate.overrule(&estimated);
+    return replaced && (replaced->translation() - prior.camera_delta.translation()).norm() < 1e-9;
+  };
 
-  // Bunched in the top-left quarter: the world does not speak against the odometry, which carries the step.
-  const auto bunched = scene(300, 220, 17);
-  gate.classify(bunched, prior, geometry, verdicts);
+  // An object sliding sideways in the top-left quarter: a disturber, and the odometry carries the step.
+  gate.classify(scene(sideways, 300, 220, 17), prior, geometry, verdicts);
   ASSERT_TRUE(gate.prior_trusted());
   ASSERT_FALSE(gate.outcome().refined);
   EXPECT_TRUE(gate.outcome().consensus_found);
   EXPECT_FALSE(gate.outcome().consensus_large);
-  const auto replaced = gate.overrule(&object_motion);
-  ASSERT_TRUE(replaced);
-  EXPECT_LT((replaced->translation() - prior.camera_delta.translation()).norm(), 1e-9);
+  EXPECT_TRUE(odometry_carries(sideways));
   EXPECT_FALSE(gate.overrule(&prior.camera_delta));  // a pose inside the prior's uncertainty stays
 
-  // Spread over the image the same motion is the world's, and the wheels are wrong: vision keeps its pose.
-  const auto spread = scene(620, 460, 19);
-  gate.classify(spread, prior, geometry, verdicts);
+  // Spread over the image, but sliding sideways: wheels cannot cause that, so it is a disturber still.
+  gate.classify(scene(sideways, 620, 460, 19), prior, geometry, verdicts);
+  ASSERT_TRUE(gate.prior_trusted());
+  EXPECT_TRUE(gate.outcome().consensus_large);
+  EXPECT_FALSE(gate.outcome().consensus_wheel_like);
+  EXPECT_TRUE(odometry_carries(sideways));
+
+  // Spread over the image and standing still: the wheels spin, and vision is right.
+  const Eigen::Isometry3d stuck = Eigen::Isometry3d::Identity();
+  gate.classify(scene(stuck, 620, 460, 21), prior, geometry, verdicts);
+  EXPECT_TRUE(gate.outcome().consensus_wheel_like);
   EXPECT_FALSE(gate.prior_trusted());
-  EXPECT_FALSE(gate.overrule(&object_motion));
+  EXPECT_FALSE(gate.overrule(&stuck));
 }
 
 }  // namespace

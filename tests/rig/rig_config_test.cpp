@@ -83,6 +83,14 @@ TEST(ParseRig, TheGatesSampleBudgetIsReadAndAConfidenceAboveOneRefused) {
               HasSubstr("rig.yaml:7:26: filter.hypothesis_confidence: must lie in [0, 1], got 1.5"));
 }
 
+TEST(ParseRig, TheDistrustsBoundBeyondWheelErrorsIsReadAndANegativeOneRefused) {
+  auto rig = parse(std::string(kMinimal) + "filter:\n  max_beyond_wheels_mahalanobis2: 13.3\n");
+  ASSERT_TRUE(rig) << rig.error().message;
+  EXPECT_DOUBLE_EQ(rig->filter.gate.max_beyond_wheels_mahalanobis2, 13.3);
+  EXPECT_THAT(error_of(std::string(kMinimal) + "filter:\n  max_beyond_wheels_mahalanobis2: -1\n"),
+              HasSubstr("filter.max_beyond_wheels_mahalanobis2: must be positive, got -1"));
+}
+
 TEST(ParseRig, GeometryRefusedByWheelGeometryValidateIsReportedAtTheWheelsKey) {
   const std::string message = error_of(
       "source:\n  kind: sim\n  scenario: track20\ncan:\n  backend: mock\n"

@@ -86,6 +86,7 @@ MotionPrior camera_prior(const OdometryDelta& delta, const Eigen::Isometry3d& ve
     jacobian.col(i) = (plus - minus) / (2 * kStep);
   }
   prior.covariance = jacobian * vehicle * jacobian.transpose();
+  prior.wheel_directions << jacobian.col(0), jacobian.col(5);
   return prior;
 }
 

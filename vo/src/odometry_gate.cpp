@@ -99,6 +99,28 @@ double OdometryGate::mahalanobis2(const Eigen::Isometry3d& motion, const MotionP
   return xi.dot(prior.covariance.ldlt().solve(xi));
 }
 
+double OdometryGate::beyond_wheels_mahalanobis2(const Eigen::Isometry3d& motion,
+                                                const MotionPrior& prior) const {
+  const Eigen::Matrix<double, 6, 2>& wheels = prior.wheel_directions;
+  if (wheels.isZero()) return 0;
+  const Eigen::Matrix<double, 6, 1> xi = log_small(motion * prior.camera_delta.inverse());
+  const auto information = prior.covariance.ldlt();
+  // Generalised least squares: the wheel errors that bring the motion closest to the prior.
+  const Eigen::Matrix<double, 6, 2> weighted = information.solve(wheels);
+  const Eigen::Vector2d error = (wheels.transpose() * weighted).ldlt().solve(weighted.transpose() * xi);
+  const Eigen::Matrix<double, 6, 1> rest = xi - wheels * error;
+  return rest.dot(information.solve(rest));
+}
+
+bool OdometryGate::wheels_can_explain(std::span<const Correspondence> correspondences,
+                                      const Eigen::Isometry3d& consensus, const MotionPrior& prior) {
+  // A 3-track motion carries its sample's noise; judge the consensus by the motion its support gives.
+  const RefineResult refined = refiner_.refine(correspondences, flags_, consensus, 0, false);
+  const Eigen::Isometry3d motion =
+      refined.ok && refined.motion.matrix().allFinite() ? refined.motion : consensus;
+  return beyond_wheels_mahalanobis2(motion, prior) <= params_.max_beyond_wheels_mahalanobis2;
+}
+
 int OdometryGate::enough_hypotheses(int support, std::size_t candidates) const {
   // As in adaptive RANSAC: enough draws that one sample of three tracks from the best support found so far
   // came up with the given confidence, between the budget and its ceiling.
@@ -275,12 +297,15 @@ void OdometryGate::classify(std::span<const Correspondence> correspondences, con
         outcome_.refined = true;
         ego_motion_ = consensus.motion;
         outcome_.consistent = gate(correspondences, consensus.motion, exact, geometry, verdicts);
-      } else if (large && consensus_outweighs_prior(correspondences, prior, geometry)) {
-        outcome_.prior_trusted = false;
-        std::fill(verdicts.begin(), verdicts.end(), TrackClass::kUnclassified);
-        outcome_.consistent = 0;
-        outcome_.wrong = 0;
-        return;
+      } else {
+        outcome_.consensus_wheel_like = large && wheels_can_explain(correspondences, consensus.motion, prior);
+        if (outcome_.consensus_wheel_like && consensus_outweighs_prior(correspondences, prior, geometry)) {
+          outcome_.prior_trusted = false;
+          std::fill(verdicts.begin(), verdicts.end(), TrackClass::kUnclassified);
+          outcome_.consistent = 0;
+          outcome_.wrong = 0;
+          return;
+        }
       }
     }
   }
@@ -291,8 +316,9 @@ std::optional<Eigen::Isometry3d> OdometryGate::overrule(const Eigen::Isometry3d*
   if (!outcome_.prior_trusted) return std::nullopt;
   if (estimated == nullptr) return ego_motion_;
   if (mahalanobis2(*estimated, prior_) <= params_.max_refine_mahalanobis2) return std::nullopt;
-  const bool bunched_consensus = outcome_.consensus_found && !outcome_.consensus_large;
-  if (outcome_.refined || bunched_consensus) return ego_motion_;
+  // Small, bunched, or off the prior where wheels cannot be wrong.
+  const bool disturber_consensus = outcome_.consensus_found && !outcome_.consensus_wheel_like;
+  if (outcome_.refined || disturber_consensus) return ego_motion_;
   return std::nullopt;
 }
 

@@ -112,6 +112,7 @@ void read_filter(YamlSection section, FilterConfig& filter) {
   read_positive(section, "max_hypotheses", gate.max_hypotheses);
   read_fraction(section, "hypothesis_confidence", gate.hypothesis_confidence);
   read_positive(section, "max_refine_mahalanobis2", gate.max_refine_mahalanobis2);
+  read_positive(section, "max_beyond_wheels_mahalanobis2", gate.max_beyond_wheels_mahalanobis2);
   read_fraction(section, "distrust_max_consistent_fraction", gate.distrust_max_consistent_fraction);
   read_at_least(section, "distrust_min_consensus", gate.distrust_min_consensus, 3);
   read_positive(section, "distrust_min_consensus_ratio", gate.distrust_min_consensus_ratio);

@@ -10,6 +10,9 @@ struct MotionPrior {
   Eigen::Isometry3d camera_delta = Eigen::Isometry3d::Identity();  // maps points at t-1 into the frame at t
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();  // translation, rotation
   double age_s = 0;  // time since the odometry sample the prediction is based on
+  // The directions (as left perturbations of camera_delta) in which the wheels themselves can be wrong: the
+  // forward distance and the yaw, which slipping, spinning and lifted wheels change. Zero where unknown.
+  Eigen::Matrix<double, 6, 2> wheel_directions = Eigen::Matrix<double, 6, 2>::Zero();
 };
 
 }  // namespace ravon::vo

@@ -18,8 +18,11 @@
 //    motion lies outside the odometry's uncertainty), a vision-only preemptive RANSAC looks for the motion
 //    most tracks agree on. If that consensus is large, spread over the image, at least
 //    distrust_min_consensus_ratio times the tracks the odometry's motion explains without slack, and
-//    incompatible with the odometry, then the odometry is wrong (slip, spinning wheels, a wheel in the air),
-//    not the world: every track is left unclassified (the step runs vision-only) and prior_trusted() says so.
+//    incompatible with the odometry, but differs from it only in what wheels measure (the forward distance
+//    and the yaw: max_beyond_wheels_mahalanobis2 bounds the rest), then the odometry is wrong (slip,
+//    spinning wheels, a wheel in the air), not the world: every track is left unclassified (the step runs
+//    vision-only) and prior_trusted() says so. A consensus that also slides sideways, lifts or tilts against
+//    the odometry is a disturber's.
 //    A consensus that the odometry does confirm is used for the tight gate instead. Each frame is judged
 //    afresh, so the filter recovers as soon as odometry and vision agree again.
 #include <Eigen/Geometry>
@@ -58,6 +61,9 @@ struct GateParams {
   std::uint64_t seed = 7;
   int max_clusters = 4;  // rigid motions peeled off the coarse gate's tracks (the world and disturbers)
   double max_refine_mahalanobis2 = 22.5;  // chi^2(6) at 0.999: the refined motion must fit the prior
+  // chi^2(4) at 0.999: beyond what wrong wheels can cause (forward distance and yaw), a consensus that
+  // stands for the odometry's own error must fit the prior.
+  double max_beyond_wheels_mahalanobis2 = 18.5;
   // Distrust of the odometry
   double distrust_max_consistent_fraction = 0.4;
   int distrust_min_consensus = 24;
@@ -78,6 +84,8 @@ struct GateOutcome {
   int consensus_cells = 0;       // grid cells it covers
   bool consensus_found = false;  // the two counts above hold one
   bool consensus_large = false;  // at least distrust_min_consensus tracks over distrust_min_cells cells
+  // Large, not confirmed by the odometry, and off it only as wrong wheels make it.
+  bool consensus_wheel_like = false;
 };
 
 class OdometryGate : public TrackFilter {
@@ -91,9 +99,10 @@ class OdometryGate : public TrackFilter {
   // own, carries the step. Where pass 2 confirmed a motion, the pose estimated on the consistent tracks
   // must lie within the prior's uncertainty (max_refine_mahalanobis2); one outside it rests on disturbers
   // that slipped through or on too few tracks, and the confirmed motion replaces it. Without a confirmed
-  // motion the odometry's own replaces such a pose only where vision's consensus was small or bunched in a
-  // few cells (a disturber). A large, spread consensus is the world's: a slipping wheel can be wrong by
-  // less than the distrust sees, and vision keeps its pose.
+  // motion the odometry's own replaces such a pose only where vision's consensus was a disturber's: small,
+  // bunched in a few cells, or off the prior in ways wrong wheels cannot cause. A large, spread consensus
+  // that wheels can explain is the world's: a slipping wheel can be wrong by less than the distrust sees,
+  // and vision keeps its pose.
   std::optional<Eigen::Isometry3d> overrule(const Eigen::Isometry3d* estimated) const override;
   const GateOutcome& outcome() const { return outcome_; }
   const GateParams& params() const { return params_; }
@@ -105,6 +114,9 @@ class OdometryGate : public TrackFilter {
            const Eigen::Matrix<double, 6, 6>& covariance, const StereoGeometry& geometry,
            std::span<TrackClass> verdicts) const;
   double mahalanobis2(const Eigen::Isometry3d& motion, const MotionPrior& prior) const;
+  // The Mahalanobis distance^2 from the prior that remains once the best forward-distance and yaw errors
+  // of the wheels are taken out; 0 where the prior does not say which directions those are.
+  double beyond_wheels_mahalanobis2(const Eigen::Isometry3d& motion, const MotionPrior& prior) const;
   // Sets tracking_sigma_px_ from the image residuals around `motion` of the tracks `verdicts` holds
   // consistent (their median, as of a 2D Gaussian), for the next gate around that motion.
   void measure_tracking_noise(std::span<const Correspondence> correspondences,
@@ -117,6 +129,10 @@ class OdometryGate : public TrackFilter {
   Eigen::Isometry3d best_compatible_hypothesis(std::span<const Correspondence> correspondences,
                                                std::span<const TrackClass> verdicts, const MotionPrior& prior,
                                                const StereoGeometry& geometry);
+  // Whether the consensus (its support in flags_), refined on its support, differs from the prior only as
+  // wrong wheels make it differ.
+  bool wheels_can_explain(std::span<const Correspondence> correspondences, const Eigen::Isometry3d& consensus,
+                          const MotionPrior& prior);
   // The consensus in flags_ against the tracks that the odometry's motion explains without slack.
   bool consensus_outweighs_prior(std::span<const Correspondence> correspondences, const MotionPrior& prior,
                                  const StereoGeometry& geometry);
