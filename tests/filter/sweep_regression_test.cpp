@@ -90,11 +90,12 @@ TEST(SweepIssueTargets, At25PercentTheGateFindsTheWrongFlowAt60NothingFails) {
   EXPECT_EQ(run_full_size(0.60).on.failures, 0);
 }
 
-// The issue asks for <= 1 % at 40 %; over seeds 1-3 the drift is 0.9, 1.4 and 3.9 %. What is asserted is the
-// median below 1.5 %. A gate that loses the static world under a large disturber and follows the disturber
-// instead, as this one did before pass 2 sampled nearest the prediction first and drew more samples where
-// the world's share is small, drifts 6-11 % on seeds 2-3.
-TEST(SweepIssueTargets, At40PercentTheMedianDriftOfThreeSeedsStaysBelowOneAndAHalfPercent) {
+// The issue asks for <= 1 % at 40 %; over seeds 1-3 the drift is 0.4, 0.9 and 1.5 %, and the median is
+// asserted. A gate that loses the static world under a large disturber and follows the disturber instead,
+// as this one did before pass 2 sampled nearest the prediction first, drifts 6-11 % on seeds 2-3; one that
+// takes a spread disturber for slipping wheels, as it did before it asked whether wheels could explain the
+// difference, drifts 1.2, 1.4 and 3.9 %.
+TEST(SweepIssueTargets, At40PercentTheMedianDriftOfThreeSeedsStaysWithinOnePercent) {
   std::array<double, 3> drift{};
   for (std::uint64_t seed = 1; seed <= drift.size(); ++seed) {
     const CellResult cell = run_full_size(0.40, seed);
@@ -103,7 +104,7 @@ TEST(SweepIssueTargets, At40PercentTheMedianDriftOfThreeSeedsStaysBelowOneAndAHa
     drift[seed - 1] = cell.on.end_drift_percent;
   }
   std::ranges::sort(drift);
-  EXPECT_LE(drift[1], 1.5);
+  EXPECT_LE(drift[1], 1.0);
 }
 
 // Not met yet (see the sweep report): at 40 % the drift stays above 1.5 x the clean run's, whose drift is
