@@ -250,6 +250,12 @@ TEST_P(ClockStep, IsDetectedReanchoredAndThePoseDoesNotJump) {
   std::size_t late = 0, late_with_prior = 0;
   for (const PoseRecord& r : run.records) {
     EXPECT_TRUE(r.vo_ok || &r == &run.records.front());
+    // Stepped back, the frames map into times that the history already holds for earlier poses.
+    const bool stamps_repeat = GetParam() < 0 && run.true_of(r) < faults.clock_step_at_ns - GetParam() &&
+                               run.true_of(r) >= run.true_of(*step);
+    if (stamps_repeat) {
+      EXPECT_TRUE(r.odometry.vision_only()) << "a prior from the history's past";
+    }
     if (run.true_of(r) > faults.clock_step_at_ns + 2 * kSecond) {
       ++late;
       if (!r.odometry.vision_only()) ++late_with_prior;

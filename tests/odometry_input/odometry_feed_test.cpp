@@ -1,5 +1,5 @@
 // The feed's thread on a scripted source: every sample into the history, the refused ones counted, a stamp
-// jump recorded as a gap that no prior crosses, and the health it reports.
+// jump or a step back recorded as a gap that no prior crosses, and the health it reports.
 #include "odometry_input/odometry_feed.hpp"
 
 #include <gtest/gtest.h>
@@ -68,6 +68,42 @@ TEST(OdometryFeed, WritesEverySampleAndRecordsTheGaps) {
   const FeedHealth health = (*feed)->health(drivers::dds::host_now());
   EXPECT_EQ(health.state, FeedState::kEnded) << to_string(health.state);
   ASSERT_TRUE(health.last_gap);
+}
+
+TEST(OdometryFeed, StampsThatGoBackAreAGapUntilTheyPassTheNewestKeptOne) {
+  // The system clock steps back by 0.5 s after sample 100 while the vehicle drives on: the stamps from 51
+  // to 100 come again, now for 0.5 s later poses.
+  auto source = std::make_unique<ScriptedSource>();
+  for (std::int64_t k = 0; k <= 100; ++k) source->add(line_sample(k));
+  for (std::int64_t k = 101; k <= 200; ++k) {
+    hal::OdometrySample s = line_sample(k);
+    s.stamps.system = at_period(static_cast<double>(k - 50));
+    source->add(s);
+  }
+  auto feed = OdometryFeed::start(std::move(source), {});
+  ASSERT_TRUE(feed) << feed.error().message;
+  ASSERT_TRUE(wait_until_ended(**feed));
+
+  const FeedStatistics s = (*feed)->statistics();
+  EXPECT_EQ(s.samples, 101u + 50u);
+  EXPECT_EQ(s.rejected, 50u);
+  EXPECT_EQ(s.gaps, 1u);
+  const auto gap = (*feed)->gap_between(at_period(99), at_period(102));
+  ASSERT_TRUE(gap);
+  EXPECT_STREQ(gap->cause, "stamp went back");
+  EXPECT_EQ(gap->last_before.ns, at_period(51).ns);
+  ASSERT_TRUE(gap->first_after);
+  EXPECT_EQ(gap->first_after->ns, at_period(101).ns);
+
+  // A frame stamped after the step maps into the history's past, and one across the step's end would get
+  // 0.5 s of driving as one frame's motion: neither gets a prior.
+  const PriorBuilder builder(feed->get(), Eigen::Isometry3d::Identity());
+  EXPECT_EQ(builder.build(at_period(60), at_period(70)).reason, NoPrior::kGap);
+  EXPECT_EQ(builder.build(at_period(95), at_period(105)).reason, NoPrior::kGap);
+  const FramePrior after = builder.build(at_period(110), at_period(120));
+  ASSERT_EQ(after.reason, NoPrior::kNone) << to_string(after.reason);
+  EXPECT_NEAR(after.delta->forward_m, testing::kSpeed * 0.1, 1e-9);
+  EXPECT_EQ(builder.build(at_period(20), at_period(30)).reason, NoPrior::kNone);
 }
 
 TEST(OdometryFeed, ReportsWaitingOkSilentAndAFlaggedGap) {

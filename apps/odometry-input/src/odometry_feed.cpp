@@ -169,6 +169,14 @@ void OdometryFeed::write(const hal::OdometrySample& sample, std::optional<hal::S
   if (auto pushed = history_->push(sample); !pushed) {
     std::scoped_lock lock(mutex_);
     if (statistics_.rejected++ == 0) spdlog::warn("odometry history: {}", pushed.error().message);
+    // The clock stepped back: until the stamps pass the newest kept one, every time in between names two
+    // moments, the history's and the stream's, and no prior may be built there.
+    const bool open = !gaps_.empty() && !gaps_.back().first_after;
+    if (!open && last_stamp_ && stamp.ns < last_stamp_->ns) {
+      spdlog::warn("odometry: the stamps went back by {} ms; no prior until they pass the newest kept one",
+                   (last_stamp_->ns - stamp.ns) / 1'000'000);
+      add_gap({stamp, std::nullopt, now, std::nullopt, "stamp went back"});
+    }
     return;
   }
   const hal::HostTime in_history = config_.observer ? host_now() : now;

@@ -4,9 +4,9 @@
 // DDS (drivers::dds::OdometrySubscriber on e.g. rt/wheel/odom, as ravon-odom-node publishes it). The VO
 // side looks the history up by frame time (PriorBuilder); it never blocks the writer.
 //
-// Gaps (a silence, lost samples, stamps that jumped, a restarted node whose pose starts again at the
-// identity) are recorded with the stamps around them, so that no prior is built across one even where the
-// history could interpolate on both sides.
+// Gaps (a silence, lost samples, stamps that jumped or went back, a restarted node whose pose starts again
+// at the identity) are recorded with the stamps around them, so that no prior is built across one even where
+// the history could interpolate on both sides.
 //
 // Threads: start() runs the writer thread; statistics(), health(), gap_between(), wait_for() and the
 // history's lookups may be called from any thread. stop() or the destructor stops and joins it.
@@ -66,11 +66,13 @@ const char* to_string(FeedState state);
 
 // A span of system time with no usable odometry across it.
 struct FeedGap {
-  hal::SystemTime last_before;                 // stamp of the last sample before it
+  // The stamp of the last sample before it; where the stamps went back, the first stamp that did.
+  hal::SystemTime last_before;
   std::optional<hal::SystemTime> first_after;  // of the first after it; absent while it lasts
   hal::HostTime detected_at;
   std::optional<hal::HostTime> resumed_at;  // when the first sample after it arrived
-  const char* cause = "";  // "silence", "samples lost", "stamp jump", "writer changed", "disconnected", ...
+  // "silence", "samples lost", "stamp jump", "stamp went back", "writer changed", "disconnected", ...
+  const char* cause = "";
 };
 
 struct FeedHealth {
