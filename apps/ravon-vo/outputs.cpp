@@ -191,10 +191,10 @@ bool Outputs::finish(const RunSummary& summary) {
   }
   const bool camera_truth = options_.truth_frame == TruthFrame::kLeftCamera;
   std::printf(
-      "frames %zu, vo failures %zu, camera lost %zu, vision only %zu, prior distrusted %zu, clock steps "
-      "%zu%s\n",
+      "frames %zu, vo failures %zu, camera lost %zu, vision only %zu, prior distrusted %zu, overruled by the "
+      "filter %zu, clock steps %zu%s\n",
       summary.poses, summary.vo_failures, summary.camera_lost, summary.vision_only, summary.distrusted,
-      summary.clock_steps, summary.stopped ? " (stopped by a signal)" : "");
+      summary.overruled, summary.clock_steps, summary.stopped ? " (stopped by a signal)" : "");
   std::printf("median vo step %.2f ms\n", step_.percentile_ms(50));
   for (const QueueReport& q : summary.queues) {
     std::printf("queue %-14s %-11s pushed %llu, dropped %llu, high water %zu\n", q.name.c_str(),

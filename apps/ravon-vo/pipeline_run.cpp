@@ -40,6 +40,7 @@ void copy_scalars(const vo::FrameReport& from, vo::FrameReport& to) {
   to.failure = from.failure;
   to.new_keyframe = from.new_keyframe;
   to.prior_distrusted = from.prior_distrusted;
+  to.filter_overruled = from.filter_overruled;
   to.features = from.features;
   to.tracked = from.tracked;
   to.stereo_matched = from.stereo_matched;
@@ -295,6 +296,7 @@ class Run {
       if (record->camera_lost) ++summary_.camera_lost;
       if (!first && record->odometry.vision_only()) ++summary_.vision_only;
       if (record->report.prior_distrusted) ++summary_.distrusted;
+      if (record->report.filter_overruled) ++summary_.overruled;
       if (record->clock_step) ++summary_.clock_steps;
       ingest_to_pose_.add(record->ingest_to_pose_ns);
       if (record->exposure_to_pose_ns) exposure_to_pose_.add(*record->exposure_to_pose_ns);

@@ -101,6 +101,7 @@ struct RunSummary {
   std::size_t camera_lost = 0;
   std::size_t vision_only = 0;  // frames without an odometry prior (the first frame not counted)
   std::size_t distrusted = 0;
+  std::size_t overruled = 0;  // the filter replaced the vision pose with the odometry's or a confirmed one
   std::size_t clock_steps = 0;
   std::size_t camera_timeouts = 0;
   std::size_t source_errors = 0;

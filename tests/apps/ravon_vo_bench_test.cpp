@@ -91,6 +91,7 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
   const std::size_t odometry_column = column("odometry"), distrusted_column = column("prior_distrusted");
   ASSERT_LT(odometry_column, columns.size());
   ASSERT_LT(distrusted_column, columns.size());
+  EXPECT_LT(column("filter_overruled"), columns.size()) << header;
   std::vector<std::size_t> index;
   std::vector<bool> with_odometry, distrusted;
   std::vector<Eigen::Isometry3d> estimate;
