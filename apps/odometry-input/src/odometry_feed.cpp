@@ -140,10 +140,14 @@ void OdometryFeed::add_gap(FeedGap gap) {
   ++statistics_.gaps;
 }
 
+bool OdometryFeed::gap_open() const {
+  return !gaps_.empty() && !gaps_.back().first_after;
+}
+
 void OdometryFeed::on_dds_gap(const drivers::dds::StreamGap& gap) {
   std::scoped_lock lock(mutex_);
   statistics_.lost_samples += gap.lost_samples;
-  const bool open_before = !gaps_.empty() && !gaps_.back().first_after;
+  const bool open_before = gap_open();
   if (gap.open) {
     if (!open_before)
       add_gap({gap.last_before, std::nullopt, gap.detected_at, std::nullopt, to_string(gap.cause)});
@@ -171,8 +175,7 @@ void OdometryFeed::write(const hal::OdometrySample& sample, std::optional<hal::S
     if (statistics_.rejected++ == 0) spdlog::warn("odometry history: {}", pushed.error().message);
     // The clock stepped back: until the stamps pass the newest kept one, every time in between names two
     // moments, the history's and the stream's, and no prior may be built there.
-    const bool open = !gaps_.empty() && !gaps_.back().first_after;
-    if (!open && last_stamp_ && stamp.ns < last_stamp_->ns) {
+    if (!gap_open() && last_stamp_ && stamp.ns < last_stamp_->ns) {
       spdlog::warn("odometry: the stamps went back by {} ms; no prior until they pass the newest kept one",
                    (last_stamp_->ns - stamp.ns) / 1'000'000);
       add_gap({stamp, std::nullopt, now, std::nullopt, "stamp went back"});
@@ -182,8 +185,7 @@ void OdometryFeed::write(const hal::OdometrySample& sample, std::optional<hal::S
   const hal::HostTime in_history = config_.observer ? host_now() : now;
   {
     std::scoped_lock lock(mutex_);
-    const bool open = !gaps_.empty() && !gaps_.back().first_after;
-    if (open) {
+    if (gap_open()) {
       gaps_.back().first_after = stamp;
     } else if (find_stamp_jumps_ && last_stamp_ && stamp.ns - last_stamp_->ns > config_.history.max_gap_ns) {
       add_gap({*last_stamp_, stamp, now, std::nullopt, "stamp jump"});

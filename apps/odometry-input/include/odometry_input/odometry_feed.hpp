@@ -115,6 +115,7 @@ class OdometryFeed {
   void write(const hal::OdometrySample& sample, std::optional<hal::SystemTime> written);
   void on_dds_gap(const drivers::dds::StreamGap& gap);
   void add_gap(FeedGap gap);  // with mutex_ held
+  bool gap_open() const;      // the newest gap still lasts; with mutex_ held
   void finish();
 
   FeedConfig config_;
