@@ -1,6 +1,7 @@
 // ravon-sweep: the disturber sweep of issue 9. Runs each scenario at each disturber coverage, the VO with
 // the odometry filter off (vision only) and on (vision + wheel prediction), and prints one table; writes
-// it as sweep.csv and sweep.png (end-point drift against coverage) into the output folder.
+// it as sweep.csv and sweep.png (end-point drift against coverage) into the output folder, with every step's
+// motion error against the simulator in frames.csv.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--overlays", overlays,
                  "folder to save the filter-on flow overlay of every frame as PNG (kept flow blue, rejected "
                  "yellow); off when empty");
-  app.add_option("--output", output, "folder for sweep.csv and sweep.png")->capture_default_str();
+  app.add_option("--output", output, "folder for sweep.csv, frames.csv (per step) and sweep.png")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   if (!overlays.empty()) {
@@ -76,12 +78,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const auto& status : {ravon::sweep::write_csv(output + "/sweep.csv", cells),
+                             ravon::sweep::write_frame_log(output + "/frames.csv", cells),
                              ravon::sweep::write_plot(output + "/sweep.png", cells)}) {
     if (!status) {
       spdlog::error("{}", status.error().message);
       return 1;
     }
   }
-  std::cout << "wrote " << output << "/sweep.csv and " << output << "/sweep.png\n";
+  std::cout << "wrote " << output << "/sweep.csv, " << output << "/frames.csv and " << output
+            << "/sweep.png\n";
   return 0;
 }

@@ -63,6 +63,32 @@ hal::Status write_csv(const std::string& path, const std::vector<CellResult>& ce
   return {};
 }
 
+hal::Status write_frame_log(const std::string& path, const std::vector<CellResult>& cells) {
+  std::ofstream file(path);
+  if (!file) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "cannot open " + path + " for writing"});
+  file << "scenario,seed,coverage_target,mode,frame,ok,new_keyframe,distrusted,overruled,inliers,truly_wrong_"
+          "inliers,step_translation_error_mm,step_rotation_error_deg,prior_translation_error_mm,prior_"
+          "rotation_error_deg,gate_consistent,gate_wrong,gate_refined\n";
+  for (const CellResult& c : cells) {
+    for (const FrameRow& f : c.frame_log) {
+      char prior[64] = ",";
+      if (f.prior) {
+        std::snprintf(prior, sizeof prior, "%.3f,%.4f", 1000 * f.prior->translation_m, f.prior->rotation_deg);
+      }
+      char buffer[384];
+      std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%.3f,%.4f,%s,%d,%d,%d",
+                    mocks::sim::to_string(c.options.scenario),
+                    static_cast<unsigned long long>(c.options.seed), c.options.coverage,
+                    f.filtered ? "on" : "off", f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled,
+                    f.inliers, f.truly_wrong_inliers, 1000 * f.step.translation_m, f.step.rotation_deg, prior,
+                    f.consistent, f.wrong, f.refined);
+      file << buffer << '\n';
+    }
+  }
+  if (!file.flush()) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "writing " + path + " failed"});
+  return {};
+}
+
 hal::Status write_plot(const std::string& path, const std::vector<CellResult>& cells) {
   std::map<std::string, std::vector<const CellResult*>> by_scenario;
   for (const CellResult& c : cells) by_scenario[mocks::sim::to_string(c.options.scenario)].push_back(&c);

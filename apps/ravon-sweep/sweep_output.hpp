@@ -11,6 +11,9 @@ namespace ravon::sweep {
 
 void print_table(std::ostream& out, const std::vector<CellResult>& cells);
 hal::Status write_csv(const std::string& path, const std::vector<CellResult>& cells);
+// Every step of every cell and mode: its motion error against the simulator, what the pose used, and the
+// gate's verdicts (prior columns empty where the step had no odometry prior).
+hal::Status write_frame_log(const std::string& path, const std::vector<CellResult>& cells);
 // One panel per scenario: end-point drift (%) against target coverage (%), one line per mode.
 hal::Status write_plot(const std::string& path, const std::vector<CellResult>& cells);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <vector>
@@ -36,6 +37,12 @@ bool restarts_keyframe(const vo::FrameReport& r) {
          r.failure == vo::FailureReason::kTooFewInliers;
 }
 
+// A track on a disturber whose own motion took it more than 2 px off the ego-motion flow.
+bool moved_on_its_own(const mocks::sim::PixelMotion& motion) {
+  return motion.object_id != 0 && motion.true_in_front && motion.ego_in_front &&
+         (motion.true_position - motion.ego_position).norm() > kWrongFlowPx;
+}
+
 void score_tracks(Mode& mode, const mocks::sim::GroundTruthFrame& current,
                   const hal::CameraIntrinsics& pinhole, bool filtered) {
   if (!mode.key_truth) return;
@@ -54,12 +61,10 @@ void score_tracks(Mode& mode, const mocks::sim::GroundTruthFrame& current,
     if (!motion) continue;
     ++mode.result.scored_tracks;
     const bool on_disturber = motion->object_id != 0;
-    const bool moved_on_its_own = on_disturber && motion->true_in_front && motion->ego_in_front &&
-                                  (motion->true_position - motion->ego_position).norm() > kWrongFlowPx;
     const Eigen::Vector2d measured(t.current.x, t.current.y);
     const bool measured_inconsistent =
         !motion->ego_in_front || (measured - motion->ego_position).norm() > kWrongFlowPx;
-    if (moved_on_its_own) {
+    if (moved_on_its_own(*motion)) {
       ++mode.result.truly_wrong;
       if (rejected) ++mode.result.wrong_rejected;
     }
@@ -68,6 +73,24 @@ void score_tracks(Mode& mode, const mocks::sim::GroundTruthFrame& current,
       if (on_disturber || measured_inconsistent) ++mode.result.rejected_truly_bad;
     }
   }
+}
+
+MotionError motion_error(const Eigen::Isometry3d& estimated, const Eigen::Isometry3d& truth) {
+  const Eigen::Isometry3d error = estimated * truth.inverse();
+  return {error.translation().norm(), Eigen::AngleAxisd(error.linear()).angle() * 180.0 / std::numbers::pi};
+}
+
+int truly_wrong_inliers(const Mode& mode, const mocks::sim::GroundTruthFrame& current,
+                        const hal::CameraIntrinsics& pinhole) {
+  if (!mode.key_truth) return 0;
+  int count = 0;
+  for (const vo::TrackReport& t : mode.odometry.report().tracks) {
+    if (t.status != vo::TrackStatus::kInlier) continue;
+    const auto motion = mocks::sim::pixel_motion(*mode.key_truth, current, pinhole,
+                                                 Eigen::Vector2d(t.previous.x, t.previous.y));
+    if (motion && moved_on_its_own(*motion)) ++count;
+  }
+  return count;
 }
 
 void finish(Mode& mode, const std::vector<Eigen::Isometry3d>& truth) {
@@ -115,6 +138,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   cell.options = options;
   std::vector<Eigen::Isometry3d> truth;
   std::optional<Eigen::Isometry3d> first_vehicle;
+  Eigen::Isometry3d previous_camera_truth = Eigen::Isometry3d::Identity();
   double coverage_sum = 0;
   cv::Mat overlay;
   for (std::size_t i = 0;; ++i) {
@@ -125,6 +149,9 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
     }
     const auto& t = frame->truth;
     if (!first_vehicle) first_vehicle = t.world_from_vehicle;
+    const Eigen::Isometry3d camera_truth = t.world_from_vehicle * on.odometry.vehicle_from_camera();
+    const Eigen::Isometry3d true_delta = camera_truth.inverse() * previous_camera_truth;
+    previous_camera_truth = camera_truth;
     truth.push_back(first_vehicle->inverse() * t.world_from_vehicle);
     coverage_sum += t.disturber_share;
 
@@ -149,6 +176,25 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
       const Eigen::Isometry3d& vfc = mode->odometry.vehicle_from_camera();
       mode->vehicle_poses.push_back(vfc * mode->camera_pose * vfc.inverse());
       score_tracks(*mode, t, pinhole, filtered);
+      if (i > 0) {
+        FrameRow row;
+        row.filtered = filtered;
+        row.frame = i;
+        row.ok = step.ok;
+        row.new_keyframe = report.new_keyframe;
+        row.distrusted = report.prior_distrusted;
+        row.overruled = report.filter_overruled;
+        row.inliers = report.inliers;
+        row.truly_wrong_inliers = truly_wrong_inliers(*mode, t, pinhole);
+        row.step = motion_error(delta, true_delta);
+        if (filtered && prior) {
+          row.prior = motion_error(prior->camera_delta, true_delta);
+          row.consistent = gate.outcome().consistent;
+          row.wrong = gate.outcome().wrong;
+          row.refined = gate.outcome().refined;
+        }
+        cell.frame_log.push_back(row);
+      }
       if (filtered) {
         const auto state = (*world)->trajectory().at(t.true_ns);
         const bool slipping = state.slip > 0.05 || state.spin_mps > 0.05;

@@ -2,7 +2,9 @@
 // One sweep cell: a scenario at one disturber coverage, driven once, with the VO run twice on the same
 // frames: vision only (filter off) and with the wheel-odometry prediction and gate (filter on).
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "hal/result.hpp"
 #include "mocks/sim/config.hpp"
@@ -41,10 +43,36 @@ struct ModeResult {
   double median_step_ms = 0;
 };
 
+// The error of a camera motion against the simulator's (metres, degrees).
+struct MotionError {
+  double translation_m = 0;
+  double rotation_deg = 0;
+};
+
+// One VO step of one mode, to see which steps make the drift.
+struct FrameRow {
+  bool filtered = false;  // the mode: filter on
+  std::size_t frame = 0;
+  bool ok = false;
+  bool new_keyframe = false;
+  bool distrusted = false;
+  bool overruled = false;
+  int inliers = 0;
+  // Inliers of the vision estimate that moved on their own (issue 9's wrong flow); where the gate overruled
+  // the estimate, the pose did not use them.
+  int truly_wrong_inliers = 0;
+  MotionError step;  // the motion the pose took (where vision failed, the bridge's)
+  // Filter on: the odometry prior given to the step, and the gate's verdicts.
+  std::optional<MotionError> prior;
+  int consistent = 0, wrong = 0;
+  bool refined = false;
+};
+
 struct CellResult {
   RunOptions options;
   double measured_coverage = 0;  // mean disturber share of the left image
   ModeResult off, on;
+  std::vector<FrameRow> frame_log;
 };
 
 hal::Result<CellResult> run_cell(const RunOptions& options);

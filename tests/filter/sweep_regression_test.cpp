@@ -6,13 +6,26 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
+#include "sweep_output.hpp"
 #include "sweep_run.hpp"
 
 namespace {
 
 using ravon::sweep::CellResult;
+using ravon::sweep::FrameRow;
 using ravon::sweep::RunOptions;
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
 
 // track20, seed 1, at the quick tests' 320x240 unless told.
 CellResult run(double coverage, int width = 320, int height = 240, std::uint64_t seed = 1) {
@@ -56,6 +69,50 @@ TEST_F(SweepRegression, WithDisturbersTheFilterBeatsVisionOnlyAndRejectsMostlyTr
   EXPECT_LT(disturbed_->on.end_drift_percent, disturbed_->off.end_drift_percent);
   EXPECT_LT(disturbed_->on.ate_m, disturbed_->off.ate_m);
   EXPECT_GE(disturbed_->on.precision(), 0.90);
+}
+
+// The per-step log agrees with the summary and says what made the drift: vision's step errors on the clean
+// run are a small share of a step and smaller than the planar odometry's, and vision alone uses wrong flow
+// that the filter keeps out.
+TEST_F(SweepRegression, TheFrameLogHoldsEveryStepWithItsErrorAgainstTheSimulator) {
+  for (const CellResult* cell : {clean_, disturbed_}) {
+    std::vector<double> vision, odometry;
+    int overruled = 0, distrusted = 0;
+    std::array<long, 2> wrong_used{};
+    for (const FrameRow& f : cell->frame_log) {
+      if (!f.overruled) wrong_used[f.filtered ? 1 : 0] += f.truly_wrong_inliers;
+      if (!f.filtered) {
+        EXPECT_FALSE(f.prior) << "frame " << f.frame;
+        continue;
+      }
+      vision.push_back(f.step.translation_m);
+      if (f.prior) odometry.push_back(f.prior->translation_m);
+      overruled += f.overruled ? 1 : 0;
+      distrusted += f.distrusted ? 1 : 0;
+    }
+    // Every step but the first of each mode.
+    EXPECT_EQ(cell->frame_log.size(), 2 * static_cast<std::size_t>(cell->on.frames - 1));
+    EXPECT_EQ(overruled, cell->on.overruled_frames);
+    EXPECT_EQ(distrusted, cell->on.distrusted_frames);
+    if (cell == clean_) {
+      EXPECT_EQ(wrong_used[0] + wrong_used[1], 0);
+      const double step_m = cell->on.path_length_m / (cell->on.frames - 1);
+      EXPECT_LT(median(vision), 0.05 * step_m);
+      EXPECT_LT(median(vision), median(odometry));
+    } else {
+      EXPECT_LT(wrong_used[1], wrong_used[0] / 4);
+    }
+  }
+  const auto path = std::filesystem::temp_directory_path() / "ravon_sweep_frames_test.csv";
+  ASSERT_TRUE(ravon::sweep::write_frame_log(path.string(), {*clean_}));
+  std::ifstream file(path);
+  std::string header, line;
+  std::getline(file, header);
+  EXPECT_NE(header.find("step_translation_error_mm"), std::string::npos);
+  std::size_t rows = 0;
+  while (std::getline(file, line)) ++rows;
+  EXPECT_EQ(rows, clean_->frame_log.size());
+  std::filesystem::remove(path);
 }
 
 TEST(SlipRegression, SpinningWheelsOnAStuckVehicleAreFlaggedWithoutFalseAlarmsAndTheDriftHolds) {
