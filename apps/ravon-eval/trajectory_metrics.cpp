@@ -44,16 +44,21 @@ std::optional<SegmentError> kitti_segments(const Trajectory& est, const Trajecto
 
 }  // namespace
 
+MotionError motion_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+  const Eigen::Isometry3d error = truth.inverse() * estimate;
+  return {error.translation().norm(), angle_deg(error.linear())};
+}
+
 RelativeError relative_error(const Trajectory& est, const Trajectory& gt, int step) {
   RelativeError e;
   const std::size_t n = std::min(est.size(), gt.size());
   const auto s = static_cast<std::size_t>(step);
   for (std::size_t i = 0; i + s < n; ++i) {
     const Eigen::Isometry3d truth = gt[i].inverse() * gt[i + s];
-    const Eigen::Isometry3d error = truth.inverse() * (est[i].inverse() * est[i + s]);
-    e.translation_m += error.translation().norm();
-    e.translation_percent += error.translation().norm() / std::max(truth.translation().norm(), 1e-9) * 100.0;
-    e.rotation_deg += angle_deg(error.linear());
+    const MotionError error = motion_error(est[i].inverse() * est[i + s], truth);
+    e.translation_m += error.translation_m;
+    e.translation_percent += error.translation_m / std::max(truth.translation().norm(), 1e-9) * 100.0;
+    e.rotation_deg += error.rotation_deg;
     ++e.pairs;
   }
   if (e.pairs > 0) {

@@ -33,6 +33,13 @@ struct TrajectoryMetrics {
   std::optional<SegmentError> kitti_segments;  // only when the run holds a 100 m segment
 };
 
+// The error of one motion against the true one: truth^-1 * estimate, as the relative errors take it.
+struct MotionError {
+  double translation_m = 0;
+  double rotation_deg = 0;
+};
+MotionError motion_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth);
+
 // Compares the first min(size) poses. Needs at least two.
 TrajectoryMetrics evaluate(const Trajectory& estimate, const Trajectory& truth);
 

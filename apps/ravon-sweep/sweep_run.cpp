@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <vector>
@@ -73,11 +72,6 @@ void score_tracks(Mode& mode, const mocks::sim::GroundTruthFrame& current,
       if (on_disturber || measured_inconsistent) ++mode.result.rejected_truly_bad;
     }
   }
-}
-
-MotionError motion_error(const Eigen::Isometry3d& estimated, const Eigen::Isometry3d& truth) {
-  const Eigen::Isometry3d error = estimated * truth.inverse();
-  return {error.translation().norm(), Eigen::AngleAxisd(error.linear()).angle() * 180.0 / std::numbers::pi};
 }
 
 int truly_wrong_inliers(const Mode& mode, const mocks::sim::GroundTruthFrame& current,
@@ -186,9 +180,9 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         row.overruled = report.filter_overruled;
         row.inliers = report.inliers;
         row.truly_wrong_inliers = truly_wrong_inliers(*mode, t, pinhole);
-        row.step = motion_error(delta, true_delta);
+        row.step = eval::motion_error(delta, true_delta);
         if (filtered && prior) {
-          row.prior = motion_error(prior->camera_delta, true_delta);
+          row.prior = eval::motion_error(prior->camera_delta, true_delta);
           row.consistent = gate.outcome().consistent;
           row.wrong = gate.outcome().wrong;
           row.refined = gate.outcome().refined;

@@ -8,6 +8,7 @@
 
 #include "hal/result.hpp"
 #include "mocks/sim/config.hpp"
+#include "trajectory_metrics.hpp"
 
 namespace ravon::sweep {
 
@@ -43,12 +44,6 @@ struct ModeResult {
   double median_step_ms = 0;
 };
 
-// The error of a camera motion against the simulator's (metres, degrees).
-struct MotionError {
-  double translation_m = 0;
-  double rotation_deg = 0;
-};
-
 // One VO step of one mode, to see which steps make the drift.
 struct FrameRow {
   bool filtered = false;  // the mode: filter on
@@ -61,9 +56,9 @@ struct FrameRow {
   // Inliers of the vision estimate that moved on their own (issue 9's wrong flow); where the gate overruled
   // the estimate, the pose did not use them.
   int truly_wrong_inliers = 0;
-  MotionError step;  // the motion the pose took (where vision failed, the bridge's)
+  eval::MotionError step;  // the motion the pose took (where vision failed, the bridge's)
   // Filter on: the odometry prior given to the step, and the gate's verdicts.
-  std::optional<MotionError> prior;
+  std::optional<eval::MotionError> prior;
   int consistent = 0, wrong = 0;
   bool refined = false;
 };

@@ -25,3 +25,6 @@ ravon_add_test(ravon_vo_dds_odometry_tests SOURCES ravon_vo_dds_odometry_test.cp
 add_dependencies(ravon_vo_dds_odometry_tests ravon-vo ravon-odom-node)
 target_compile_definitions(ravon_vo_dds_odometry_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_ODOM_NODE_BINARY="$<TARGET_FILE:ravon-odom-node>")
+
+# The trajectory metrics' per-motion error, shared by the sweeps' step logs.
+ravon_add_test(trajectory_metrics_tests SOURCES trajectory_metrics_test.cpp LINKS ravon_trajectory_tools)
