@@ -108,15 +108,22 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
   file
       << "coverage_target,mode,frame,ok,new_keyframe,distrusted,overruled,stereo_matched,inliers,truly_wrong,"
          "wrong_rejected,rejected,rejected_on_paste,inliers_on_paste,gate_consistent,gate_wrong,gate_refined,"
-         "rejected_consensus,consensus_cells\n";
+         "rejected_consensus,consensus_cells,step_translation_error_mm,step_rotation_error_deg,prior_"
+         "translation_error_mm,prior_rotation_error_deg\n";
   for (const CellResult& c : cells) {
     for (const FrameRow& f : c.frame_log) {
-      char buffer[256];
-      std::snprintf(buffer, sizeof buffer, "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d",
+      char prior[64] = ",";
+      if (f.prior) {
+        std::snprintf(prior, sizeof prior, "%.3f,%.4f", 1000 * f.prior->translation_m, f.prior->rotation_deg);
+      }
+      char buffer[384];
+      std::snprintf(buffer, sizeof buffer,
+                    "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d,%.3f,%.4f,%s",
                     c.coverage_target, f.filtered ? "on" : "off", f.frame, f.ok, f.new_keyframe, f.distrusted,
                     f.overruled, f.stereo_matched, f.inliers, f.truly_wrong, f.wrong_rejected, f.rejected,
                     f.rejected_on_paste, f.inliers_on_paste, f.consistent, f.wrong, f.refined,
-                    f.rejected_consensus, f.consensus_cells);
+                    f.rejected_consensus, f.consensus_cells, 1000 * f.step.translation_m, f.step.rotation_deg,
+                    prior);
       file << buffer << '\n';
     }
   }

@@ -223,8 +223,13 @@ hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
       score_tracks(*mode, scene, ids, i, filtered);
       if (filtered && report.prior_distrusted) ++mode->result.distrusted_frames;
       if (filtered && report.filter_overruled) ++mode->result.overruled_frames;
-      cell.frame_log.push_back(
-          frame_row(*mode, before, filtered, i, filtered && prior ? &gate.outcome() : nullptr));
+      FrameRow row = frame_row(*mode, before, filtered, i, filtered && prior ? &gate.outcome() : nullptr);
+      if (i > 0) {
+        const Eigen::Isometry3d true_delta = truth[i].inverse() * truth[i - 1];
+        row.step = eval::motion_error(delta, true_delta);
+        if (filtered && prior) row.prior = eval::motion_error(prior->camera_delta, true_delta);
+      }
+      cell.frame_log.push_back(row);
       if (filtered && !options_.overlay_dir.empty()) {
         vo::draw_flow_overlay(left, report, overlay);
         char name[64];

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "hal/geometry.hpp"
 #include "hal/result.hpp"
 #include "pasted_disturbers.hpp"
+#include "trajectory_metrics.hpp"
 #include "vo/odometry_delta.hpp"
 
 namespace ravon::kitti_filter {
@@ -64,6 +66,10 @@ struct FrameRow {
   int consistent = 0, wrong = 0;
   bool refined = false;
   int rejected_consensus = 0, consensus_cells = 0;
+  // Against KITTI's ground truth: the motion the pose took (where vision failed, the bridge's), and the
+  // derived odometry's prior where the step had one (filter on).
+  eval::MotionError step{};
+  std::optional<eval::MotionError> prior{};
 };
 
 struct CellResult {

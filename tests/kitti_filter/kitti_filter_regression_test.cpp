@@ -5,8 +5,10 @@
 // the patches hide most of the background's features, which even textureless occluders of the same size do.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "kitti_output.hpp"
 #include "kitti_run.hpp"
@@ -47,6 +49,19 @@ TEST(KittiFilterRegression, FilterOnAt25PercentPastedStaysWithinOneAndAHalfTimes
   // rejects them.
   EXPECT_GT(pasted.on.truly_wrong, 1000);
   EXPECT_GT(pasted.on.recall(), 0.9);
+
+  // The step log's errors against the ground truth: on clean images vision's steps are a small share of a
+  // step, and every filter-on step after the first carries its prior's error.
+  const CellResult& clean = cells[0];
+  std::vector<double> vision;
+  for (const FrameRow& f : clean.frame_log) {
+    if (f.frame == 0) continue;
+    EXPECT_EQ(f.prior.has_value(), f.filtered) << "frame " << f.frame;
+    if (!f.filtered) vision.push_back(f.step.translation_m);
+  }
+  ASSERT_EQ(vision.size(), run->frames() - 1);
+  std::ranges::nth_element(vision, vision.begin() + static_cast<std::ptrdiff_t>(vision.size() / 2));
+  EXPECT_LT(vision[vision.size() / 2], 0.05 * clean.off.path_length_m / static_cast<double>(vision.size()));
 }
 
 }  // namespace
