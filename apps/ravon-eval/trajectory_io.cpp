@@ -103,4 +103,11 @@ void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth
   }
 }
 
+std::string motion_error_fields(const std::optional<MotionError>& error) {
+  if (!error) return ",";
+  char fields[64];
+  std::snprintf(fields, sizeof fields, "%.3f,%.4f", 1000 * error->translation_m, error->rotation_deg);
+  return fields;
+}
+
 }  // namespace ravon::eval

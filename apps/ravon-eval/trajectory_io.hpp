@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "hal/result.hpp"
@@ -41,5 +43,8 @@ hal::Status write_kitti(const std::filesystem::path& file, const Trajectory& pos
 // Pairs each estimated pose with the truth pose nearest in time (within max_dt_ns); both sorted.
 void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth, std::int64_t max_dt_ns,
                Trajectory& matched_estimate, Trajectory& matched_truth);
+
+// A motion error as two CSV fields, millimetres and degrees ("12.345,0.1234"); two empty fields without one.
+std::string motion_error_fields(const std::optional<MotionError>& error);
 
 }  // namespace ravon::eval

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "trajectory_io.hpp"
+
 namespace ravon::kitti_filter {
 namespace {
 
@@ -112,18 +114,14 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
          "translation_error_mm,prior_rotation_error_deg\n";
   for (const CellResult& c : cells) {
     for (const FrameRow& f : c.frame_log) {
-      char prior[64] = ",";
-      if (f.prior) {
-        std::snprintf(prior, sizeof prior, "%.3f,%.4f", 1000 * f.prior->translation_m, f.prior->rotation_deg);
-      }
       char buffer[384];
       std::snprintf(buffer, sizeof buffer,
-                    "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d,%.3f,%.4f,%s",
+                    "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d,%s,%s",
                     c.coverage_target, f.filtered ? "on" : "off", f.frame, f.ok, f.new_keyframe, f.distrusted,
                     f.overruled, f.stereo_matched, f.inliers, f.truly_wrong, f.wrong_rejected, f.rejected,
                     f.rejected_on_paste, f.inliers_on_paste, f.consistent, f.wrong, f.refined,
-                    f.rejected_consensus, f.consensus_cells, 1000 * f.step.translation_m, f.step.rotation_deg,
-                    prior);
+                    f.rejected_consensus, f.consensus_cells, eval::motion_error_fields(f.step).c_str(),
+                    eval::motion_error_fields(f.prior).c_str());
       file << buffer << '\n';
     }
   }

@@ -7,6 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "trajectory_io.hpp"
+
 namespace ravon::sweep {
 namespace {
 
@@ -71,17 +73,13 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
           "rotation_error_deg,gate_consistent,gate_wrong,gate_refined\n";
   for (const CellResult& c : cells) {
     for (const FrameRow& f : c.frame_log) {
-      char prior[64] = ",";
-      if (f.prior) {
-        std::snprintf(prior, sizeof prior, "%.3f,%.4f", 1000 * f.prior->translation_m, f.prior->rotation_deg);
-      }
       char buffer[384];
-      std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%.3f,%.4f,%s,%d,%d,%d",
+      std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%s,%s,%d,%d,%d",
                     mocks::sim::to_string(c.options.scenario),
                     static_cast<unsigned long long>(c.options.seed), c.options.coverage,
                     f.filtered ? "on" : "off", f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled,
-                    f.inliers, f.truly_wrong_inliers, 1000 * f.step.translation_m, f.step.rotation_deg, prior,
-                    f.consistent, f.wrong, f.refined);
+                    f.inliers, f.truly_wrong_inliers, eval::motion_error_fields(f.step).c_str(),
+                    eval::motion_error_fields(f.prior).c_str(), f.consistent, f.wrong, f.refined);
       file << buffer << '\n';
     }
   }
