@@ -1,7 +1,8 @@
 // ravon-sweep: the disturber sweep of issue 9. Runs each scenario at each disturber coverage, the VO with
 // the odometry filter off (vision only) and on (vision + wheel prediction), and prints one table; writes
 // it as sweep.csv and sweep.png (end-point drift against coverage) into the output folder, with every step's
-// motion error against the simulator in frames.csv.
+// motion error against the simulator in frames.csv. --oracle adds a control run whose classifier is the
+// simulator's disturber mask: what perfect wrong-flow classification alone would give.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,11 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "image width (the rig's focal length scales with it)")
       ->capture_default_str();
   app.add_option("--height", height, "image height")->capture_default_str();
+  bool oracle = false;
+  app.add_flag(
+      "--oracle", oracle,
+      "also run the oracle control: the filter-on prediction with the gate replaced by the simulator's "
+      "disturber mask (every track starting on a disturber dropped, the pose never overruled)");
   std::string overlays;
   app.add_option("--overlays", overlays,
                  "folder to save the filter-on flow overlay of every frame as PNG (kept flow blue, rejected "
@@ -60,7 +66,8 @@ int main(int argc, char** argv) {
                                        .coverage = coverage / 100,
                                        .width = width,
                                        .height = height,
-                                       .overlay_dir = overlays};
+                                       .overlay_dir = overlays,
+                                       .oracle = oracle};
       spdlog::info("running {} at {}% coverage", name, coverage);
       auto cell = ravon::sweep::run_cell(options);
       if (!cell) {

@@ -18,15 +18,23 @@ constexpr const char* kHeader =
     "flagged,"
     "distrusted_frames,stuck_frames,stuck_frames_flagged,overruled_frames,bridged_frames,median_step_ms";
 
-std::string row(const CellResult& c, const char* mode, const ModeResult& m) {
+// The cell's modes in table order: off, on, and the oracle where it ran.
+std::vector<std::pair<SweepMode, const ModeResult*>> modes_of(const CellResult& c) {
+  std::vector<std::pair<SweepMode, const ModeResult*>> modes{{SweepMode::kOff, &c.off},
+                                                             {SweepMode::kOn, &c.on}};
+  if (c.oracle) modes.emplace_back(SweepMode::kOracle, &*c.oracle);
+  return modes;
+}
+
+std::string row(const CellResult& c, SweepMode mode, const ModeResult& m) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
                 "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%d,%d,%.1f",
                 mocks::sim::to_string(c.options.scenario), static_cast<unsigned long long>(c.options.seed),
-                c.options.coverage, c.measured_coverage, mode, m.frames, m.path_length_m, m.end_drift_percent,
-                m.ate_m, m.failures, m.recall(), m.precision(), m.truly_wrong, m.rejected, m.slip_frames,
-                m.slip_frames_flagged, m.distrusted_frames, m.stuck_frames, m.stuck_frames_flagged,
-                m.overruled_frames, m.bridged_frames, m.median_step_ms);
+                c.options.coverage, c.measured_coverage, to_string(mode), m.frames, m.path_length_m,
+                m.end_drift_percent, m.ate_m, m.failures, m.recall(), m.precision(), m.truly_wrong,
+                m.rejected, m.slip_frames, m.slip_frames_flagged, m.distrusted_frames, m.stuck_frames,
+                m.stuck_frames_flagged, m.overruled_frames, m.bridged_frames, m.median_step_ms);
   return buffer;
 }
 
@@ -34,18 +42,18 @@ std::string row(const CellResult& c, const char* mode, const ModeResult& m) {
 
 void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-8s %5s %5s %-4s %6s %7s %7s %5s %5s %5s %7s %7s %8s %8s %6s\n",
+  std::snprintf(line, sizeof line, "%-8s %5s %5s %-6s %6s %7s %7s %5s %5s %5s %7s %7s %8s %8s %6s\n",
                 "scenario", "cov%", "meas%", "mode", "frames", "drift%", "ATE_m", "fails", "overr", "bridg",
                 "recall", "precis", "slipfr", "flagged", "ms");
   out << line;
   for (const CellResult& c : cells) {
-    for (const auto& [name, m] : {std::pair{"off", &c.off}, std::pair{"on", &c.on}}) {
+    for (const auto& [mode, m] : modes_of(c)) {
       std::snprintf(line, sizeof line,
-                    "%-8s %5.0f %5.1f %-4s %6d %7.2f %7.3f %5d %5d %5d %7.3f %7.3f %8d %8d %6.1f\n",
+                    "%-8s %5.0f %5.1f %-6s %6d %7.2f %7.3f %5d %5d %5d %7.3f %7.3f %8d %8d %6.1f\n",
                     mocks::sim::to_string(c.options.scenario), 100 * c.options.coverage,
-                    100 * c.measured_coverage, name, m->frames, m->end_drift_percent, m->ate_m, m->failures,
-                    m->overruled_frames, m->bridged_frames, m->recall(), m->precision(), m->slip_frames,
-                    m->slip_frames_flagged, m->median_step_ms);
+                    100 * c.measured_coverage, to_string(mode), m->frames, m->end_drift_percent, m->ate_m,
+                    m->failures, m->overruled_frames, m->bridged_frames, m->recall(), m->precision(),
+                    m->slip_frames, m->slip_frames_flagged, m->median_step_ms);
       out << line;
     }
   }
@@ -54,13 +62,19 @@ void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
          "was "
          "replaced by the gate's confirmed motion or the odometry; bridg: those where vision found no "
          "pose.\n";
+  if (std::ranges::any_of(cells, [](const CellResult& c) { return c.oracle.has_value(); })) {
+    out << "oracle: a control, not a filter: the filter-on prediction with the gate replaced by the "
+           "simulator's disturber mask (every track starting on a disturber dropped, no overrule).\n";
+  }
 }
 
 hal::Status write_csv(const std::string& path, const std::vector<CellResult>& cells) {
   std::ofstream file(path);
   if (!file) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "cannot open " + path + " for writing"});
   file << kHeader << '\n';
-  for (const CellResult& c : cells) file << row(c, "off", c.off) << '\n' << row(c, "on", c.on) << '\n';
+  for (const CellResult& c : cells) {
+    for (const auto& [mode, m] : modes_of(c)) file << row(c, mode, *m) << '\n';
+  }
   if (!file.flush()) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "writing " + path + " failed"});
   return {};
 }
@@ -76,9 +90,9 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
       char buffer[384];
       std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%s,%s,%d,%d,%d",
                     mocks::sim::to_string(c.options.scenario),
-                    static_cast<unsigned long long>(c.options.seed), c.options.coverage,
-                    f.filtered ? "on" : "off", f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled,
-                    f.inliers, f.truly_wrong_inliers, eval::motion_error_fields(f.step).c_str(),
+                    static_cast<unsigned long long>(c.options.seed), c.options.coverage, to_string(f.mode),
+                    f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled, f.inliers,
+                    f.truly_wrong_inliers, eval::motion_error_fields(f.step).c_str(),
                     eval::motion_error_fields(f.prior).c_str(), f.consistent, f.wrong, f.refined);
       file << buffer << '\n';
     }
@@ -99,7 +113,7 @@ hal::Status write_plot(const std::string& path, const std::vector<CellResult>& c
     double max_cov = 0, max_drift = 0;
     for (const CellResult* c : list) {
       max_cov = std::max(max_cov, 100 * c->options.coverage);
-      max_drift = std::max({max_drift, c->off.end_drift_percent, c->on.end_drift_percent});
+      for (const auto& [mode, m] : modes_of(*c)) max_drift = std::max(max_drift, m->end_drift_percent);
     }
     max_cov = std::max(max_cov, 1.0);
     max_drift = std::max(max_drift * 1.1, 0.5);
@@ -120,18 +134,21 @@ hal::Status write_plot(const std::string& path, const std::vector<CellResult>& c
     }
     cv::putText(image, scenario + ": end-point drift % vs disturber coverage %", cv::Point(x0 + 10, 18),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
-    const std::pair<const char*, cv::Scalar> modes[] = {{"filter off", cv::Scalar(0, 0, 220)},
-                                                        {"filter on", cv::Scalar(200, 80, 0)}};
-    for (int m = 0; m < 2; ++m) {
+    const std::pair<const char*, cv::Scalar> styles[] = {{"filter off", cv::Scalar(0, 0, 220)},
+                                                         {"filter on", cv::Scalar(200, 80, 0)},
+                                                         {"oracle", cv::Scalar(0, 160, 0)}};
+    for (std::size_t k = 0; k < modes_of(*list.front()).size(); ++k) {
+      const auto& [label, colour] = styles[k];
       std::vector<cv::Point> points;
       for (const CellResult* c : list) {
-        points.push_back(
-            to_px(100 * c->options.coverage, m == 0 ? c->off.end_drift_percent : c->on.end_drift_percent));
+        const auto modes = modes_of(*c);
+        if (k < modes.size())
+          points.push_back(to_px(100 * c->options.coverage, modes[k].second->end_drift_percent));
       }
-      cv::polylines(image, points, false, modes[m].second, 2, cv::LINE_AA);
-      for (const auto& p : points) cv::circle(image, p, 3, modes[m].second, cv::FILLED);
-      cv::putText(image, modes[m].first, cv::Point(x0 + kPanelW - 120, kTop + 15 + 18 * m),
-                  cv::FONT_HERSHEY_SIMPLEX, 0.45, modes[m].second);
+      cv::polylines(image, points, false, colour, 2, cv::LINE_AA);
+      for (const auto& p : points) cv::circle(image, p, 3, colour, cv::FILLED);
+      cv::putText(image, label, cv::Point(x0 + kPanelW - 120, kTop + 15 + 18 * static_cast<int>(k)),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.45, colour);
     }
   }
   if (!cv::imwrite(path, image))

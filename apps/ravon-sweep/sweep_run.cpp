@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "mask_oracle.hpp"
 #include "mocks/sim/flow_truth.hpp"
 #include "mocks/sim/world.hpp"
 #include "sim_odometry.hpp"
@@ -22,7 +23,9 @@ constexpr double kWrongFlowPx = 2.0;  // the issue's definition of truly wrong f
 
 // One VO run with the bookkeeping the scores need.
 struct Mode {
-  explicit Mode(vo::StereoOdometry vo_odometry) : odometry(std::move(vo_odometry)) {}
+  Mode(SweepMode mode_kind, vo::StereoOdometry vo_odometry)
+      : kind(mode_kind), odometry(std::move(vo_odometry)) {}
+  SweepMode kind;
   vo::StereoOdometry odometry;
   std::optional<mocks::sim::GroundTruthFrame> key_truth;  // the truth of the VO's current keyframe
   Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();
@@ -102,6 +105,18 @@ void finish(Mode& mode, const std::vector<Eigen::Isometry3d>& truth) {
 
 }  // namespace
 
+const char* to_string(SweepMode mode) {
+  switch (mode) {
+    case SweepMode::kOff:
+      return "off";
+    case SweepMode::kOn:
+      return "on";
+    case SweepMode::kOracle:
+      return "oracle";
+  }
+  return "?";
+}
+
 hal::Result<CellResult> run_cell(const RunOptions& options) {
   mocks::sim::SimConfig config;
   config.seed = options.seed;
@@ -118,14 +133,19 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   if (!world) return tl::unexpected(world.error());
   auto wheels = SimOdometry::create(**world);
   if (!wheels) return tl::unexpected(wheels.error());
-  auto off_vo = vo::StereoOdometry::create((*world)->calibration());
-  auto on_vo = vo::StereoOdometry::create((*world)->calibration());
-  if (!off_vo) return tl::unexpected(off_vo.error());
-  if (!on_vo) return tl::unexpected(on_vo.error());
-  Mode off(std::move(*off_vo));
-  Mode on(std::move(*on_vo));
+  std::vector<Mode> modes;
+  modes.reserve(3);
+  for (const SweepMode kind : {SweepMode::kOff, SweepMode::kOn, SweepMode::kOracle}) {
+    if (kind == SweepMode::kOracle && !options.oracle) continue;
+    auto odometry = vo::StereoOdometry::create((*world)->calibration());
+    if (!odometry) return tl::unexpected(odometry.error());
+    modes.emplace_back(kind, std::move(*odometry));
+  }
+  Mode& on = modes[1];
   vo::OdometryGate gate(vo::GateParams{}, vo::OdometryParams{}, on.odometry.geometry());
   on.odometry.set_track_filter(&gate);
+  MaskOracle oracle;
+  if (options.oracle) modes[2].odometry.set_track_filter(&oracle);
   const hal::CameraIntrinsics& pinhole = (*world)->calibration().left;
 
   CellResult cell;
@@ -155,34 +175,38 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         prior = vo::camera_prior(*delta, on.odometry.vehicle_from_camera());
       }
     }
-    for (Mode* mode : {&off, &on}) {
-      const bool filtered = mode == &on;
-      const vo::StepResult step = mode->odometry.step(frame->stereo, filtered && prior ? &*prior : nullptr);
-      const vo::FrameReport& report = mode->odometry.report();
-      mode->step_ms.push_back(report.times.total_ms);
+    for (Mode& mode : modes) {
+      // The oracle and the gate get the same prediction; only the classification differs.
+      const bool filtered = mode.kind != SweepMode::kOff;
+      if (mode.kind == SweepMode::kOracle) {
+        oracle.set_keyframe_mask(mode.key_truth ? mode.key_truth->object_id : cv::Mat());
+      }
+      const vo::StepResult step = mode.odometry.step(frame->stereo, filtered && prior ? &*prior : nullptr);
+      const vo::FrameReport& report = mode.odometry.report();
+      mode.step_ms.push_back(report.times.total_ms);
       Eigen::Isometry3d delta = step.camera_delta;
       if (i > 0 && !step.ok) {
-        ++mode->result.failures;
-        // DESIGN.md step 8: where vision fails, the odometry carries the pose (filter-on mode only).
+        ++mode.result.failures;
+        // DESIGN.md step 8: where vision fails, the odometry carries the pose (the modes with a prior).
         if (filtered && prior) delta = prior->camera_delta;
       }
-      mode->camera_pose = mode->camera_pose * delta.inverse();
-      const Eigen::Isometry3d& vfc = mode->odometry.vehicle_from_camera();
-      mode->vehicle_poses.push_back(vfc * mode->camera_pose * vfc.inverse());
-      score_tracks(*mode, t, pinhole, filtered);
+      mode.camera_pose = mode.camera_pose * delta.inverse();
+      const Eigen::Isometry3d& vfc = mode.odometry.vehicle_from_camera();
+      mode.vehicle_poses.push_back(vfc * mode.camera_pose * vfc.inverse());
+      score_tracks(mode, t, pinhole, filtered);
       if (i > 0) {
         FrameRow row;
-        row.filtered = filtered;
+        row.mode = mode.kind;
         row.frame = i;
         row.ok = step.ok;
         row.new_keyframe = report.new_keyframe;
         row.distrusted = report.prior_distrusted;
         row.overruled = report.filter_overruled;
         row.inliers = report.inliers;
-        row.truly_wrong_inliers = truly_wrong_inliers(*mode, t, pinhole);
+        row.truly_wrong_inliers = truly_wrong_inliers(mode, t, pinhole);
         row.step = eval::motion_error(delta, true_delta);
-        if (filtered && prior) {
-          row.prior = eval::motion_error(prior->camera_delta, true_delta);
+        if (filtered && prior) row.prior = eval::motion_error(prior->camera_delta, true_delta);
+        if (mode.kind == SweepMode::kOn && prior) {
           row.consistent = gate.outcome().consistent;
           row.wrong = gate.outcome().wrong;
           row.refined = gate.outcome().refined;
@@ -192,16 +216,16 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
       if (filtered) {
         const auto state = (*world)->trajectory().at(t.true_ns);
         const bool slipping = state.slip > 0.05 || state.spin_mps > 0.05;
-        if (slipping) ++mode->result.slip_frames;
-        if (report.prior_distrusted) ++mode->result.distrusted_frames;
-        if (report.filter_overruled) ++mode->result.overruled_frames;
-        if (report.filter_overruled && report.inliers == 0) ++mode->result.bridged_frames;
-        if (slipping && report.prior_distrusted) ++mode->result.slip_frames_flagged;
+        if (slipping) ++mode.result.slip_frames;
+        if (report.prior_distrusted) ++mode.result.distrusted_frames;
+        if (report.filter_overruled) ++mode.result.overruled_frames;
+        if (report.filter_overruled && report.inliers == 0) ++mode.result.bridged_frames;
+        if (slipping && report.prior_distrusted) ++mode.result.slip_frames_flagged;
         const bool stuck = state.speed_mps < 0.05 && state.spin_mps > 0.05;
-        if (stuck) ++mode->result.stuck_frames;
-        if (stuck && report.prior_distrusted) ++mode->result.stuck_frames_flagged;
+        if (stuck) ++mode.result.stuck_frames;
+        if (stuck && report.prior_distrusted) ++mode.result.stuck_frames_flagged;
       }
-      if (filtered && !options.overlay_dir.empty()) {
+      if (mode.kind == SweepMode::kOn && !options.overlay_dir.empty()) {
         const hal::Image& image = frame->stereo.left.image;
         const cv::Mat left(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
                            image.stride());
@@ -215,9 +239,9 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         }
       }
       if (restarts_keyframe(report)) {
-        mode->key_truth = t;
-        mode->key_truth->depth_m = t.depth_m.clone();
-        mode->key_truth->object_id = t.object_id.clone();
+        mode.key_truth = t;
+        mode.key_truth->depth_m = t.depth_m.clone();
+        mode.key_truth->object_id = t.object_id.clone();
       }
     }
   }
@@ -226,10 +250,10 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         hal::Error{hal::ErrorCode::kInvalidData, "the scenario rendered fewer than 2 frames"});
   }
   cell.measured_coverage = coverage_sum / static_cast<double>(truth.size());
-  finish(off, truth);
-  finish(on, truth);
-  cell.off = off.result;
-  cell.on = on.result;
+  for (Mode& mode : modes) finish(mode, truth);
+  cell.off = modes[0].result;
+  cell.on = modes[1].result;
+  if (options.oracle) cell.oracle = modes[2].result;
   return cell;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // One sweep cell: a scenario at one disturber coverage, driven once, with the VO run twice on the same
-// frames: vision only (filter off) and with the wheel-odometry prediction and gate (filter on).
+// frames: vision only (filter off) and with the wheel-odometry prediction and gate (filter on). On request
+// a third run is the oracle control: the same prediction, with the gate replaced by the simulator's
+// disturber mask (MaskOracle).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +14,9 @@
 
 namespace ravon::sweep {
 
+enum class SweepMode { kOff, kOn, kOracle };
+const char* to_string(SweepMode mode);  // "off", "on", "oracle"
+
 struct RunOptions {
   mocks::sim::Scenario scenario = mocks::sim::Scenario::kTrack20;
   std::uint64_t seed = 1;
@@ -19,6 +24,7 @@ struct RunOptions {
   int width = 640;  // the rig is scaled to this size (fx with it)
   int height = 480;
   std::string overlay_dir;  // when set, the filter-on flow overlay of every frame is saved there as PNG
+  bool oracle = false;      // also run the oracle control
 };
 
 struct ModeResult {
@@ -30,7 +36,8 @@ struct ModeResult {
   // Filter on: steps whose vision pose the gate replaced (it left the trusted prior's uncertainty), and
   // among them those where vision found no pose at all, carried by the gate's motion or the odometry.
   int overruled_frames = 0, bridged_frames = 0;
-  // Wrong-flow classification against the simulator (filter on: the gate; filter off: RANSAC's outliers).
+  // Wrong-flow classification against the simulator (filter on: the gate; filter off: RANSAC's outliers;
+  // oracle: the mask).
   long scored_tracks = 0, truly_wrong = 0, wrong_rejected = 0, rejected = 0, rejected_truly_bad = 0;
   double recall() const {
     return truly_wrong > 0 ? static_cast<double>(wrong_rejected) / static_cast<double>(truly_wrong) : 1.0;
@@ -38,7 +45,7 @@ struct ModeResult {
   double precision() const {
     return rejected > 0 ? static_cast<double>(rejected_truly_bad) / static_cast<double>(rejected) : 1.0;
   }
-  // The odometry distrust (filter on only): frames where the simulator slips or spins the wheels.
+  // The odometry distrust (modes with a prior): frames where the simulator slips or spins the wheels.
   int slip_frames = 0, slip_frames_flagged = 0, distrusted_frames = 0;
   int stuck_frames = 0, stuck_frames_flagged = 0;  // standing while the wheels spin
   double median_step_ms = 0;
@@ -46,7 +53,7 @@ struct ModeResult {
 
 // One VO step of one mode, to see which steps make the drift.
 struct FrameRow {
-  bool filtered = false;  // the mode: filter on
+  SweepMode mode = SweepMode::kOff;
   std::size_t frame = 0;
   bool ok = false;
   bool new_keyframe = false;
@@ -57,7 +64,7 @@ struct FrameRow {
   // the estimate, the pose did not use them.
   int truly_wrong_inliers = 0;
   eval::MotionError step;  // the motion the pose took (where vision failed, the bridge's)
-  // Filter on: the odometry prior given to the step, and the gate's verdicts.
+  // The odometry prior given to the step (filter on and oracle), and the gate's verdicts (filter on).
   std::optional<eval::MotionError> prior;
   int consistent = 0, wrong = 0;
   bool refined = false;
@@ -67,6 +74,7 @@ struct CellResult {
   RunOptions options;
   double measured_coverage = 0;  // mean disturber share of the left image
   ModeResult off, on;
+  std::optional<ModeResult> oracle;  // with RunOptions::oracle
   std::vector<FrameRow> frame_log;
 };
 

@@ -1,6 +1,6 @@
 // The disturber sweep on a short run: track20 at 320x240, 0 % and 25 % disturber coverage, filter off and
-// on, and the slip scenario (about 30 s in a RelWithDebInfo build on the 2-core VM); and the 25 %,
-// 40 % and 60 % targets at 640x480, 40 % on three seeds (about 60 s more).
+// on (and the oracle control at 25 %), and the slip scenario (about 30 s in a RelWithDebInfo build on the
+// 2-core VM); and the 25 %, 40 % and 60 % targets at 640x480, 40 % on three seeds (about 60 s more).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +19,7 @@ namespace {
 using ravon::sweep::CellResult;
 using ravon::sweep::FrameRow;
 using ravon::sweep::RunOptions;
+using ravon::sweep::SweepMode;
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
@@ -28,13 +29,15 @@ double median(std::vector<double> values) {
 }
 
 // track20, seed 1, at the quick tests' 320x240 unless told.
-CellResult run(double coverage, int width = 320, int height = 240, std::uint64_t seed = 1) {
+CellResult run(double coverage, int width = 320, int height = 240, std::uint64_t seed = 1,
+               bool oracle = false) {
   const RunOptions options{.scenario = ravon::mocks::sim::Scenario::kTrack20,
                            .seed = seed,
                            .coverage = coverage,
                            .width = width,
                            .height = height,
-                           .overlay_dir = {}};
+                           .overlay_dir = {},
+                           .oracle = oracle};
   auto cell = ravon::sweep::run_cell(options);
   EXPECT_TRUE(cell) << (cell ? "" : cell.error().message);
   return cell ? *cell : CellResult{};
@@ -44,7 +47,7 @@ class SweepRegression : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     clean_ = new CellResult(run(0));
-    disturbed_ = new CellResult(run(0.25));
+    disturbed_ = new CellResult(run(0.25, 320, 240, 1, true));
   }
   static void TearDownTestSuite() {
     delete clean_;
@@ -80,18 +83,20 @@ TEST_F(SweepRegression, TheFrameLogHoldsEveryStepWithItsErrorAgainstTheSimulator
     int overruled = 0, distrusted = 0;
     std::array<long, 2> wrong_used{};
     for (const FrameRow& f : cell->frame_log) {
-      if (!f.overruled) wrong_used[f.filtered ? 1 : 0] += f.truly_wrong_inliers;
-      if (!f.filtered) {
+      if (!f.overruled) wrong_used[f.mode == SweepMode::kOn ? 1 : 0] += f.truly_wrong_inliers;
+      if (f.mode == SweepMode::kOff) {
         EXPECT_FALSE(f.prior) << "frame " << f.frame;
         continue;
       }
+      if (f.mode == SweepMode::kOracle) continue;
       vision.push_back(f.step.translation_m);
       if (f.prior) odometry.push_back(f.prior->translation_m);
       overruled += f.overruled ? 1 : 0;
       distrusted += f.distrusted ? 1 : 0;
     }
     // Every step but the first of each mode.
-    EXPECT_EQ(cell->frame_log.size(), 2 * static_cast<std::size_t>(cell->on.frames - 1));
+    const std::size_t modes = cell->oracle ? 3 : 2;
+    EXPECT_EQ(cell->frame_log.size(), modes * static_cast<std::size_t>(cell->on.frames - 1));
     EXPECT_EQ(overruled, cell->on.overruled_frames);
     EXPECT_EQ(distrusted, cell->on.distrusted_frames);
     if (cell == clean_) {
@@ -113,6 +118,32 @@ TEST_F(SweepRegression, TheFrameLogHoldsEveryStepWithItsErrorAgainstTheSimulator
   while (std::getline(file, line)) ++rows;
   EXPECT_EQ(rows, clean_->frame_log.size());
   std::filesystem::remove(path);
+}
+
+// The oracle control classifies by the simulator's own mask, so it must find every track that moved on its
+// own, reject only tracks on disturbers, let no wrong flow into a pose and never overrule one.
+TEST_F(SweepRegression, TheOracleControlRejectsExactlyTheDisturbersTracks) {
+  ASSERT_TRUE(disturbed_->oracle);
+  const auto& oracle = *disturbed_->oracle;
+  EXPECT_GT(oracle.truly_wrong, 100);
+  EXPECT_EQ(oracle.recall(), 1.0);
+  EXPECT_EQ(oracle.precision(), 1.0);
+  EXPECT_EQ(oracle.overruled_frames, 0);
+  EXPECT_EQ(oracle.distrusted_frames, 0);
+  // The oracle gets the filter-on run's odometry prior on the same steps.
+  std::vector<bool> prior_on, prior_oracle;
+  for (const FrameRow& f : disturbed_->frame_log) {
+    if (f.mode == SweepMode::kOn) prior_on.push_back(f.prior.has_value());
+    if (f.mode != SweepMode::kOracle) continue;
+    prior_oracle.push_back(f.prior.has_value());
+    // Without a prior the VO runs vision-only and asks no filter (the scenario's last frame).
+    if (f.prior) {
+      EXPECT_EQ(f.truly_wrong_inliers, 0) << "frame " << f.frame;
+    }
+  }
+  EXPECT_EQ(prior_oracle.size(), static_cast<std::size_t>(oracle.frames - 1));
+  EXPECT_EQ(prior_oracle, prior_on);
+  EXPECT_FALSE(clean_->oracle);
 }
 
 TEST(SlipRegression, SpinningWheelsOnAStuckVehicleAreFlaggedWithoutFalseAlarmsAndTheDriftHolds) {
