@@ -1,5 +1,6 @@
 #include "kitti_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +8,10 @@
 #include "trajectory_io.hpp"
 
 namespace ravon::kitti_filter {
+
+using eval::FilterMode;
+using eval::modes_of;
+
 namespace {
 
 constexpr const char* kHeader =
@@ -47,12 +52,12 @@ std::optional<Bar> bar(const std::vector<CellResult>& cells) {
 void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector<CellResult>& cells) {
   out << describe_odometry(run.odometry()) << '\n';
   char line[512];
-  std::snprintf(line, sizeof line, "%5s %5s %-4s %6s %7s %7s %7s %5s %6s %6s %7s %7s %7s %7s\n", "cov%",
+  std::snprintf(line, sizeof line, "%5s %5s %-6s %6s %7s %7s %7s %5s %6s %6s %7s %7s %7s %7s\n", "cov%",
                 "meas%", "mode", "frames", "drift%", "ATE_m", "RPE1%", "fails", "distr", "overr", "recall",
                 "precis", "wrong", "leaked");
   out << line;
   for (const CellResult& c : cells) {
-    for (const auto& [name, m] : {std::pair{"off", &c.off}, std::pair{"on", &c.on}}) {
+    for (const auto& [mode, m] : modes_of(c)) {
       // Without patches there is nothing to score.
       char recall[16] = "-", precision[16] = "-";
       if (c.coverage_measured > 0) {
@@ -60,10 +65,10 @@ void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector
         std::snprintf(precision, sizeof precision, "%.3f", m->precision());
       }
       std::snprintf(line, sizeof line,
-                    "%5.0f %5.1f %-4s %6d %7.3f %7.3f %7.3f %5d %6d %6d %7s %7s %7ld %7ld\n",
-                    100 * c.coverage_target, 100 * c.coverage_measured, name, m->frames, m->end_drift_percent,
-                    m->ate_m, m->rpe1_percent, m->failures, m->distrusted_frames, m->overruled_frames, recall,
-                    precision, m->truly_wrong, m->inliers_on_paste);
+                    "%5.0f %5.1f %-6s %6d %7.3f %7.3f %7.3f %5d %6d %6d %7s %7s %7ld %7ld\n",
+                    100 * c.coverage_target, 100 * c.coverage_measured, to_string(mode), m->frames,
+                    m->end_drift_percent, m->ate_m, m->rpe1_percent, m->failures, m->distrusted_frames,
+                    m->overruled_frames, recall, precision, m->truly_wrong, m->inliers_on_paste);
       out << line;
     }
   }
@@ -72,6 +77,10 @@ void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector
          "off = RANSAC's outliers; a rejection off the patches counts as wrong. wrong = tracks on a patch "
          "moving "
          ">2 px off the ego flow; leaked = tracks on a patch the pose used.\n";
+  if (std::ranges::any_of(cells, [](const CellResult& c) { return c.oracle.has_value(); })) {
+    out << "oracle: a control, not a filter: the filter-on prediction with the gate replaced by the paste "
+           "mask (every track starting or ending on a patch dropped, no overrule).\n";
+  }
   if (const auto b = bar(cells)) {
     std::snprintf(
         line, sizeof line,
@@ -86,7 +95,7 @@ hal::Status write_csv(const std::string& path, const KittiFilterRun& run,
   std::ofstream file(path);
   if (!file) return hal::make_error(hal::ErrorCode::kIo, "cannot open " + path + " for writing");
   file << kHeader << '\n';
-  const auto row = [&](const CellResult& c, const char* mode, const ModeResult& m) {
+  const auto row = [&](const CellResult& c, FilterMode mode, const ModeResult& m) {
     char buffer[512];
     std::snprintf(
         buffer, sizeof buffer,
@@ -94,12 +103,14 @@ hal::Status write_csv(const std::string& path, const KittiFilterRun& run,
         "%ld,%ld,%ld",
         static_cast<unsigned long long>(run.options().odometry.seed),
         static_cast<unsigned long long>(run.options().paste.seed), c.coverage_target, c.coverage_measured,
-        mode, m.frames, m.path_length_m, m.end_drift_percent, m.ate_m, m.rpe1_percent, m.failures,
+        to_string(mode), m.frames, m.path_length_m, m.end_drift_percent, m.ate_m, m.rpe1_percent, m.failures,
         m.distrusted_frames, m.overruled_frames, m.recall(), m.precision(), m.scored_tracks, m.truly_wrong,
         m.rejected, m.rejected_on_paste, m.inliers_on_paste);
     return std::string(buffer);
   };
-  for (const CellResult& c : cells) file << row(c, "off", c.off) << '\n' << row(c, "on", c.on) << '\n';
+  for (const CellResult& c : cells) {
+    for (const auto& [mode, m] : modes_of(c)) file << row(c, mode, *m) << '\n';
+  }
   if (!file.flush()) return hal::make_error(hal::ErrorCode::kIo, "writing " + path + " failed");
   return {};
 }
@@ -115,13 +126,12 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
   for (const CellResult& c : cells) {
     for (const FrameRow& f : c.frame_log) {
       char buffer[384];
-      std::snprintf(buffer, sizeof buffer,
-                    "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d,%s,%s",
-                    c.coverage_target, f.filtered ? "on" : "off", f.frame, f.ok, f.new_keyframe, f.distrusted,
-                    f.overruled, f.stereo_matched, f.inliers, f.truly_wrong, f.wrong_rejected, f.rejected,
-                    f.rejected_on_paste, f.inliers_on_paste, f.consistent, f.wrong, f.refined,
-                    f.rejected_consensus, f.consensus_cells, eval::motion_error_fields(f.step).c_str(),
-                    eval::motion_error_fields(f.prior).c_str());
+      std::snprintf(
+          buffer, sizeof buffer, "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d,%s,%s",
+          c.coverage_target, to_string(f.mode), f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled,
+          f.stereo_matched, f.inliers, f.truly_wrong, f.wrong_rejected, f.rejected, f.rejected_on_paste,
+          f.inliers_on_paste, f.consistent, f.wrong, f.refined, f.rejected_consensus, f.consensus_cells,
+          eval::motion_error_fields(f.step).c_str(), eval::motion_error_fields(f.prior).c_str());
       file << buffer << '\n';
     }
   }

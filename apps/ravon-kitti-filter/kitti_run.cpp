@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 
+#include "mask_oracle.hpp"
 #include "mocks/dataset/image_files.hpp"
 #include "mocks/dataset/stereo_dataset.hpp"
 #include "trajectory_metrics.hpp"
@@ -14,13 +15,18 @@
 #include "vo/stereo_odometry.hpp"
 
 namespace ravon::kitti_filter {
+
+using eval::FilterMode;
+
 namespace {
 
 constexpr double kWrongFlowPx = 2.0;  // issue 9's definition of truly wrong flow
 
 // One VO run with the bookkeeping the scores need.
 struct Mode {
-  explicit Mode(vo::StereoOdometry vo_odometry) : odometry(std::move(vo_odometry)) {}
+  Mode(FilterMode mode_kind, vo::StereoOdometry vo_odometry)
+      : kind(mode_kind), odometry(std::move(vo_odometry)) {}
+  FilterMode kind;
   vo::StereoOdometry odometry;
   std::optional<std::size_t> key_frame;  // the VO's current keyframe, and its paste mask
   cv::Mat key_ids;
@@ -94,11 +100,11 @@ void score_tracks(Mode& mode, const Scene& scene, const cv::Mat& ids, std::size_
   }
 }
 
-FrameRow frame_row(const Mode& mode, const ModeResult& before, bool filtered, std::size_t frame,
+FrameRow frame_row(const Mode& mode, const ModeResult& before, std::size_t frame,
                    const vo::GateOutcome* gate) {
   const vo::FrameReport& report = mode.odometry.report();
   const ModeResult& r = mode.result;
-  FrameRow row{.filtered = filtered,
+  FrameRow row{.mode = mode.kind,
                .frame = frame,
                .ok = report.ok,
                .new_keyframe = report.new_keyframe,
@@ -185,14 +191,19 @@ hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
   auto paste = PastedDisturbers::create(paste_options, pinhole.width, pinhole.height, pinhole.fx, baseline_m,
                                         frames());
   if (!paste) return tl::unexpected(paste.error());
-  auto off_vo = vo::StereoOdometry::create(calibration_);
-  auto on_vo = vo::StereoOdometry::create(calibration_);
-  if (!off_vo) return tl::unexpected(off_vo.error());
-  if (!on_vo) return tl::unexpected(on_vo.error());
-  Mode off(std::move(*off_vo));
-  Mode on(std::move(*on_vo));
+  std::vector<Mode> modes;
+  modes.reserve(3);
+  for (const FilterMode kind : {FilterMode::kOff, FilterMode::kOn, FilterMode::kOracle}) {
+    if (kind == FilterMode::kOracle && !options_.oracle) continue;
+    auto odometry = vo::StereoOdometry::create(calibration_);
+    if (!odometry) return tl::unexpected(odometry.error());
+    modes.emplace_back(kind, std::move(*odometry));
+  }
+  Mode& on = modes[1];
   vo::OdometryGate gate(vo::GateParams{}, vo::OdometryParams{}, on.odometry.geometry());
   on.odometry.set_track_filter(&gate);
+  eval::MaskOracle oracle;
+  if (options_.oracle) modes[2].odometry.set_track_filter(&oracle);
 
   eval::Trajectory truth;
   for (const auto& p : truth_) truth.push_back(vo::to_isometry(p.pose));
@@ -207,30 +218,33 @@ hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
     paste->paste(i, left, right, ids);
     std::optional<vo::MotionPrior> prior;
     if (i > 0) prior = vo::camera_prior(deltas_[i - 1], on.odometry.vehicle_from_camera());
-    for (Mode* mode : {&off, &on}) {
-      const bool filtered = mode == &on;
-      const vo::StepResult step = mode->odometry.step(left, right, i, filtered && prior ? &*prior : nullptr);
-      const vo::FrameReport& report = mode->odometry.report();
+    for (Mode& mode : modes) {
+      // The oracle and the gate get the same prediction; only the classification differs.
+      const bool filtered = mode.kind != FilterMode::kOff;
+      if (mode.kind == FilterMode::kOracle) oracle.set_masks(mode.key_ids, ids);
+      const vo::StepResult step = mode.odometry.step(left, right, i, filtered && prior ? &*prior : nullptr);
+      const vo::FrameReport& report = mode.odometry.report();
       Eigen::Isometry3d delta = step.camera_delta;
       if (i > 0 && !step.ok) {
-        ++mode->result.failures;
-        // DESIGN.md step 8: where vision fails, the odometry carries the pose (filter-on mode only).
+        ++mode.result.failures;
+        // DESIGN.md step 8: where vision fails, the odometry carries the pose (the modes with a prior).
         if (filtered && prior) delta = prior->camera_delta;
       }
-      mode->camera_pose = mode->camera_pose * delta.inverse();
-      mode->camera_poses.push_back(mode->camera_pose);
-      const ModeResult before = mode->result;
-      score_tracks(*mode, scene, ids, i, filtered);
-      if (filtered && report.prior_distrusted) ++mode->result.distrusted_frames;
-      if (filtered && report.filter_overruled) ++mode->result.overruled_frames;
-      FrameRow row = frame_row(*mode, before, filtered, i, filtered && prior ? &gate.outcome() : nullptr);
+      mode.camera_pose = mode.camera_pose * delta.inverse();
+      mode.camera_poses.push_back(mode.camera_pose);
+      const ModeResult before = mode.result;
+      score_tracks(mode, scene, ids, i, filtered);
+      if (filtered && report.prior_distrusted) ++mode.result.distrusted_frames;
+      if (filtered && report.filter_overruled) ++mode.result.overruled_frames;
+      const bool gated = mode.kind == FilterMode::kOn && prior;
+      FrameRow row = frame_row(mode, before, i, gated ? &gate.outcome() : nullptr);
       if (i > 0) {
         const Eigen::Isometry3d true_delta = truth[i].inverse() * truth[i - 1];
         row.step = eval::motion_error(delta, true_delta);
         if (filtered && prior) row.prior = eval::motion_error(prior->camera_delta, true_delta);
       }
       cell.frame_log.push_back(row);
-      if (filtered && !options_.overlay_dir.empty()) {
+      if (mode.kind == FilterMode::kOn && !options_.overlay_dir.empty()) {
         vo::draw_flow_overlay(left, report, overlay);
         char name[64];
         std::snprintf(name, sizeof name, "/cov%02d_%05zu.png", static_cast<int>(std::lround(100 * coverage)),
@@ -240,15 +254,15 @@ hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
         }
       }
       if (restarts_keyframe(report)) {
-        mode->key_frame = i;
-        ids.copyTo(mode->key_ids);
+        mode.key_frame = i;
+        ids.copyTo(mode.key_ids);
       }
     }
   }
-  finish(off, truth);
-  finish(on, truth);
-  cell.off = off.result;
-  cell.on = on.result;
+  for (Mode& mode : modes) finish(mode, truth);
+  cell.off = modes[0].result;
+  cell.on = modes[1].result;
+  if (options_.oracle) cell.oracle = modes[2].result;
   return cell;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The KITTI filter sweep: the real stereo frames of a KITTI sequence with pasted moving disturbers at a
 // chosen coverage, the VO run twice on the same frames: vision only (filter off) and with the derived wheel
-// odometry's prediction and gate (filter on, the vo library's default gate). The frames and the derived
-// odometry are loaded once and shared by every coverage.
+// odometry's prediction and gate (filter on, the vo library's default gate). On request a third run is the
+// oracle control: the same prediction, with the gate replaced by the paste mask (eval::MaskOracle). The
+// frames and the derived odometry are loaded once and shared by every coverage.
 #include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "derived_odometry.hpp"
+#include "filter_mode.hpp"
 #include "hal/calibration.hpp"
 #include "hal/geometry.hpp"
 #include "hal/result.hpp"
@@ -26,6 +28,7 @@ struct RunOptions {
   DerivedOdometryOptions odometry;
   PasteOptions paste;       // its coverage is set per cell
   std::string overlay_dir;  // when set, the filter-on flow overlay of every frame is saved there as PNG
+  bool oracle = false;      // also run the oracle control
 };
 
 struct ModeResult {
@@ -34,10 +37,11 @@ struct ModeResult {
   double end_drift_percent = 0;
   double ate_m = 0;
   double rpe1_percent = 0;
-  int failures = 0;           // failed VO steps (filter on: the odometry bridged them)
+  int failures = 0;           // failed VO steps (filter on and oracle: the odometry bridged them)
   int distrusted_frames = 0;  // filter on: frames where the gate judged the odometry wrong
   int overruled_frames = 0;   // filter on: frames where the gate replaced the vision pose
-  // Wrong-flow classification against the paste mask (filter on: the gate; filter off: RANSAC's outliers).
+  // Wrong-flow classification against the paste mask (filter on: the gate; filter off: RANSAC's outliers;
+  // oracle: the mask itself).
   // Truly wrong: a track that starts on a patch whose own motion differs from the ego-motion flow at the
   // patch's depth by more than 2 px. A rejection is right when the track lies on a patch at the keyframe or
   // now; rejections of real-image tracks count against precision.
@@ -53,7 +57,7 @@ struct ModeResult {
 
 // One VO step of one mode, to see where pasted tracks leak.
 struct FrameRow {
-  bool filtered = false;  // the mode: filter on
+  eval::FilterMode mode = eval::FilterMode::kOff;
   std::size_t frame = 0;
   bool ok = false;
   bool new_keyframe = false;
@@ -67,7 +71,7 @@ struct FrameRow {
   bool refined = false;
   int rejected_consensus = 0, consensus_cells = 0;
   // Against KITTI's ground truth: the motion the pose took (where vision failed, the bridge's), and the
-  // derived odometry's prior where the step had one (filter on).
+  // derived odometry's prior where the step had one (filter on and oracle).
   eval::MotionError step{};
   std::optional<eval::MotionError> prior{};
 };
@@ -76,6 +80,7 @@ struct CellResult {
   double coverage_target = 0;
   double coverage_measured = 0;  // mean pasted share of the left image
   ModeResult off, on;
+  std::optional<ModeResult> oracle;  // with RunOptions::oracle
   std::vector<FrameRow> frame_log;
 };
 

@@ -2,7 +2,8 @@
 // ../shared/data) with pasted moving disturbers at each coverage, the VO with the odometry filter off
 // (vision only) and on (vision + the prediction and gate from wheel odometry DERIVED from the ground
 // truth), and prints one table; writes it as kitti_filter.csv, each step in frames.csv and the derived
-// odometry as odometry.csv.
+// odometry as odometry.csv. --oracle adds a control run whose classifier is the paste mask: what perfect
+// wrong-flow classification alone would give.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -64,6 +65,10 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds,
                  "run once per seed, each setting both the paste and the odometry seed (overrides both); "
                  "each run writes into <output>/seed<N>");
+  app.add_flag(
+      "--oracle", options.oracle,
+      "also run the oracle control: the filter-on prediction with the gate replaced by the paste mask "
+      "(every track starting or ending on a patch dropped, the pose never overruled)");
   app.add_option(
       "--overlays", options.overlay_dir,
       "folder to save the filter-on flow overlay of every frame as PNG (kept blue, rejected yellow)");

@@ -10,6 +10,10 @@
 #include "trajectory_io.hpp"
 
 namespace ravon::sweep {
+
+using eval::FilterMode;
+using eval::modes_of;
+
 namespace {
 
 constexpr const char* kHeader =
@@ -18,15 +22,7 @@ constexpr const char* kHeader =
     "flagged,"
     "distrusted_frames,stuck_frames,stuck_frames_flagged,overruled_frames,bridged_frames,median_step_ms";
 
-// The cell's modes in table order: off, on, and the oracle where it ran.
-std::vector<std::pair<SweepMode, const ModeResult*>> modes_of(const CellResult& c) {
-  std::vector<std::pair<SweepMode, const ModeResult*>> modes{{SweepMode::kOff, &c.off},
-                                                             {SweepMode::kOn, &c.on}};
-  if (c.oracle) modes.emplace_back(SweepMode::kOracle, &*c.oracle);
-  return modes;
-}
-
-std::string row(const CellResult& c, SweepMode mode, const ModeResult& m) {
+std::string row(const CellResult& c, FilterMode mode, const ModeResult& m) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
                 "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%d,%d,%.1f",

@@ -17,15 +17,18 @@
 #include "vo/stereo_odometry.hpp"
 
 namespace ravon::sweep {
+
+using eval::FilterMode;
+
 namespace {
 
 constexpr double kWrongFlowPx = 2.0;  // the definition of truly wrong flow
 
 // One VO run with the bookkeeping the scores need.
 struct Mode {
-  Mode(SweepMode mode_kind, vo::StereoOdometry vo_odometry)
+  Mode(FilterMode mode_kind, vo::StereoOdometry vo_odometry)
       : kind(mode_kind), odometry(std::move(vo_odometry)) {}
-  SweepMode kind;
+  FilterMode kind;
   vo::StereoOdometry odometry;
   std::optional<mocks::sim::GroundTruthFrame> key_truth;  // the truth of the VO's current keyframe
   Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();
@@ -105,18 +108,6 @@ void finish(Mode& mode, const std::vector<Eigen::Isometry3d>& truth) {
 
 }  // namespace
 
-const char* to_string(SweepMode mode) {
-  switch (mode) {
-    case SweepMode::kOff:
-      return "off";
-    case SweepMode::kOn:
-      return "on";
-    case SweepMode::kOracle:
-      return "oracle";
-  }
-  return "?";
-}
-
 hal::Result<CellResult> run_cell(const RunOptions& options) {
   mocks::sim::SimConfig config;
   config.seed = options.seed;
@@ -135,8 +126,8 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   if (!wheels) return tl::unexpected(wheels.error());
   std::vector<Mode> modes;
   modes.reserve(3);
-  for (const SweepMode kind : {SweepMode::kOff, SweepMode::kOn, SweepMode::kOracle}) {
-    if (kind == SweepMode::kOracle && !options.oracle) continue;
+  for (const FilterMode kind : {FilterMode::kOff, FilterMode::kOn, FilterMode::kOracle}) {
+    if (kind == FilterMode::kOracle && !options.oracle) continue;
     auto odometry = vo::StereoOdometry::create((*world)->calibration());
     if (!odometry) return tl::unexpected(odometry.error());
     modes.emplace_back(kind, std::move(*odometry));
@@ -144,7 +135,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   Mode& on = modes[1];
   vo::OdometryGate gate(vo::GateParams{}, vo::OdometryParams{}, on.odometry.geometry());
   on.odometry.set_track_filter(&gate);
-  MaskOracle oracle;
+  eval::MaskOracle oracle;
   if (options.oracle) modes[2].odometry.set_track_filter(&oracle);
   const hal::CameraIntrinsics& pinhole = (*world)->calibration().left;
 
@@ -177,9 +168,9 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
     }
     for (Mode& mode : modes) {
       // The oracle and the gate get the same prediction; only the classification differs.
-      const bool filtered = mode.kind != SweepMode::kOff;
-      if (mode.kind == SweepMode::kOracle) {
-        oracle.set_keyframe_mask(mode.key_truth ? mode.key_truth->object_id : cv::Mat());
+      const bool filtered = mode.kind != FilterMode::kOff;
+      if (mode.kind == FilterMode::kOracle) {
+        oracle.set_masks(mode.key_truth ? mode.key_truth->object_id : cv::Mat(), t.object_id);
       }
       const vo::StepResult step = mode.odometry.step(frame->stereo, filtered && prior ? &*prior : nullptr);
       const vo::FrameReport& report = mode.odometry.report();
@@ -206,7 +197,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         row.truly_wrong_inliers = truly_wrong_inliers(mode, t, pinhole);
         row.step = eval::motion_error(delta, true_delta);
         if (filtered && prior) row.prior = eval::motion_error(prior->camera_delta, true_delta);
-        if (mode.kind == SweepMode::kOn && prior) {
+        if (mode.kind == FilterMode::kOn && prior) {
           row.consistent = gate.outcome().consistent;
           row.wrong = gate.outcome().wrong;
           row.refined = gate.outcome().refined;
@@ -225,7 +216,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         if (stuck) ++mode.result.stuck_frames;
         if (stuck && report.prior_distrusted) ++mode.result.stuck_frames_flagged;
       }
-      if (mode.kind == SweepMode::kOn && !options.overlay_dir.empty()) {
+      if (mode.kind == FilterMode::kOn && !options.overlay_dir.empty()) {
         const hal::Image& image = frame->stereo.left.image;
         const cv::Mat left(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
                            image.stride());

@@ -2,20 +2,18 @@
 // One sweep cell: a scenario at one disturber coverage, driven once, with the VO run twice on the same
 // frames: vision only (filter off) and with the wheel-odometry prediction and gate (filter on). On request
 // a third run is the oracle control: the same prediction, with the gate replaced by the simulator's
-// disturber mask (MaskOracle).
+// disturber mask (eval::MaskOracle).
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "filter_mode.hpp"
 #include "hal/result.hpp"
 #include "mocks/sim/config.hpp"
 #include "trajectory_metrics.hpp"
 
 namespace ravon::sweep {
-
-enum class SweepMode { kOff, kOn, kOracle };
-const char* to_string(SweepMode mode);  // "off", "on", "oracle"
 
 struct RunOptions {
   mocks::sim::Scenario scenario = mocks::sim::Scenario::kTrack20;
@@ -53,7 +51,7 @@ struct ModeResult {
 
 // One VO step of one mode, to see which steps make the drift.
 struct FrameRow {
-  SweepMode mode = SweepMode::kOff;
+  eval::FilterMode mode = eval::FilterMode::kOff;
   std::size_t frame = 0;
   bool ok = false;
   bool new_keyframe = false;

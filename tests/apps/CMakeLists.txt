@@ -28,3 +28,5 @@ target_compile_definitions(ravon_vo_dds_odometry_tests PRIVATE RAVON_VO_BINARY="
 
 # The trajectory metrics' per-motion error, shared by the sweeps' step logs.
 ravon_add_test(trajectory_metrics_tests SOURCES trajectory_metrics_test.cpp LINKS ravon_trajectory_tools)
+# The sweeps' oracle control.
+ravon_add_test(mask_oracle_tests SOURCES mask_oracle_test.cpp LINKS ravon_trajectory_tools)

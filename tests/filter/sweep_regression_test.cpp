@@ -16,10 +16,10 @@
 
 namespace {
 
+using ravon::eval::FilterMode;
 using ravon::sweep::CellResult;
 using ravon::sweep::FrameRow;
 using ravon::sweep::RunOptions;
-using ravon::sweep::SweepMode;
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
@@ -83,12 +83,12 @@ TEST_F(SweepRegression, TheFrameLogHoldsEveryStepWithItsErrorAgainstTheSimulator
     int overruled = 0, distrusted = 0;
     std::array<long, 2> wrong_used{};
     for (const FrameRow& f : cell->frame_log) {
-      if (!f.overruled) wrong_used[f.mode == SweepMode::kOn ? 1 : 0] += f.truly_wrong_inliers;
-      if (f.mode == SweepMode::kOff) {
+      if (!f.overruled) wrong_used[f.mode == FilterMode::kOn ? 1 : 0] += f.truly_wrong_inliers;
+      if (f.mode == FilterMode::kOff) {
         EXPECT_FALSE(f.prior) << "frame " << f.frame;
         continue;
       }
-      if (f.mode == SweepMode::kOracle) continue;
+      if (f.mode == FilterMode::kOracle) continue;
       vision.push_back(f.step.translation_m);
       if (f.prior) odometry.push_back(f.prior->translation_m);
       overruled += f.overruled ? 1 : 0;
@@ -120,21 +120,23 @@ TEST_F(SweepRegression, TheFrameLogHoldsEveryStepWithItsErrorAgainstTheSimulator
   std::filesystem::remove(path);
 }
 
-// The oracle control classifies by the simulator's own mask, so it must find every track that moved on its
-// own, reject only tracks on disturbers, let no wrong flow into a pose and never overrule one.
+// The oracle control classifies by the simulator's own masks, so it must find every track that moved on its
+// own, let no wrong flow into a pose and never overrule one. The score's precision counts a rejection right
+// on a disturber at the keyframe or where the measured flow is off the ego flow; the oracle also drops
+// tracks that end on a disturber, a few of which still look consistent.
 TEST_F(SweepRegression, TheOracleControlRejectsExactlyTheDisturbersTracks) {
   ASSERT_TRUE(disturbed_->oracle);
   const auto& oracle = *disturbed_->oracle;
   EXPECT_GT(oracle.truly_wrong, 100);
   EXPECT_EQ(oracle.recall(), 1.0);
-  EXPECT_EQ(oracle.precision(), 1.0);
+  EXPECT_GE(oracle.precision(), 0.95);
   EXPECT_EQ(oracle.overruled_frames, 0);
   EXPECT_EQ(oracle.distrusted_frames, 0);
   // The oracle gets the filter-on run's odometry prior on the same steps.
   std::vector<bool> prior_on, prior_oracle;
   for (const FrameRow& f : disturbed_->frame_log) {
-    if (f.mode == SweepMode::kOn) prior_on.push_back(f.prior.has_value());
-    if (f.mode != SweepMode::kOracle) continue;
+    if (f.mode == FilterMode::kOn) prior_on.push_back(f.prior.has_value());
+    if (f.mode != FilterMode::kOracle) continue;
     prior_oracle.push_back(f.prior.has_value());
     // Without a prior the VO runs vision-only and asks no filter (the scenario's last frame).
     if (f.prior) {
@@ -195,8 +197,9 @@ TEST(SweepIssueTargets, At40PercentTheMedianDriftOfThreeSeedsStaysWithinOnePerce
   EXPECT_LE(drift[1], 1.0);
 }
 
-// Not met yet (see the sweep report): at 40 % the drift stays above 1.5 x the clean run's, whose drift is
-// only about 0.13 %. Run with --gtest_also_run_disabled_tests to measure.
+// Not met (see the sweep report): at 40 % the drift stays above 1.5 x the clean run's, whose drift is only
+// about 0.13 %. The oracle control (ravon-sweep --oracle), a perfect wrong-flow classifier, drifts 1.7-3 %
+// there, so classification alone cannot reach it. Run with --gtest_also_run_disabled_tests to measure.
 TEST(SweepIssueTargets, DISABLED_At40PercentTheDriftStaysWithinOneAndAHalfTimesTheCleanRuns) {
   EXPECT_LE(run_full_size(0.40).on.end_drift_percent, 1.5 * run_full_size(0).on.end_drift_percent);
 }

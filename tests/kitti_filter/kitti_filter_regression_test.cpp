@@ -25,6 +25,7 @@ TEST(KittiFilterRegression, FilterOnAt25PercentPastedStaysWithinOneAndAHalfTimes
     GTEST_SKIP() << "no KITTI excerpt at " << folder << " (set RAVON_SHARED_DATA)";
   RunOptions options;  // every default: derived-odometry errors, paste, and the vo library's gate
   options.sequence = folder;
+  options.oracle = true;
   auto run = KittiFilterRun::create(options);
   ASSERT_TRUE(run) << run.error().message;
   ASSERT_EQ(run->frames(), 51u);
@@ -49,6 +50,12 @@ TEST(KittiFilterRegression, FilterOnAt25PercentPastedStaysWithinOneAndAHalfTimes
   // rejects them.
   EXPECT_GT(pasted.on.truly_wrong, 1000);
   EXPECT_GT(pasted.on.recall(), 0.9);
+  // The oracle control drops exactly the tracks on a patch, the rule the scores use.
+  ASSERT_TRUE(pasted.oracle);
+  EXPECT_GT(pasted.oracle->truly_wrong, 1000);
+  EXPECT_EQ(pasted.oracle->recall(), 1.0);
+  EXPECT_EQ(pasted.oracle->precision(), 1.0);
+  EXPECT_EQ(pasted.oracle->inliers_on_paste, 0);
 
   // The step log's errors against the ground truth: on clean images vision's steps are a small share of a
   // step, and every filter-on step after the first carries its prior's error.
@@ -56,8 +63,8 @@ TEST(KittiFilterRegression, FilterOnAt25PercentPastedStaysWithinOneAndAHalfTimes
   std::vector<double> vision;
   for (const FrameRow& f : clean.frame_log) {
     if (f.frame == 0) continue;
-    EXPECT_EQ(f.prior.has_value(), f.filtered) << "frame " << f.frame;
-    if (!f.filtered) vision.push_back(f.step.translation_m);
+    EXPECT_EQ(f.prior.has_value(), f.mode != eval::FilterMode::kOff) << "frame " << f.frame;
+    if (f.mode == eval::FilterMode::kOff) vision.push_back(f.step.translation_m);
   }
   ASSERT_EQ(vision.size(), run->frames() - 1);
   std::ranges::nth_element(vision, vision.begin() + static_cast<std::ptrdiff_t>(vision.size() / 2));
