@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   app.add_flag(
       "--oracle", oracle,
       "also run the oracle control: the filter-on prediction with the gate replaced by the simulator's "
-      "disturber mask (every track starting on a disturber dropped, the pose never overruled)");
+      "disturber masks (every track starting or ending on a disturber dropped, the pose never overruled)");
   std::string overlays;
   app.add_option("--overlays", overlays,
                  "folder to save the filter-on flow overlay of every frame as PNG (kept flow blue, rejected "

@@ -60,7 +60,8 @@ void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
          "pose.\n";
   if (std::ranges::any_of(cells, [](const CellResult& c) { return c.oracle.has_value(); })) {
     out << "oracle: a control, not a filter: the filter-on prediction with the gate replaced by the "
-           "simulator's disturber mask (every track starting on a disturber dropped, no overrule).\n";
+           "simulator's disturber mask (every track starting or ending on a disturber dropped, no "
+           "overrule).\n";
   }
 }
 
