@@ -42,7 +42,8 @@ TEST(AravisFakeCameraStamps, MapOntoSystemTime) {
   ASSERT_TRUE(camera) << (error ? error->message : "no camera at 127.0.0.1");
   // On loopback: no packet socket, socket buffer sized to the payload (DESIGN.md, "Real components").
   arv_camera_gv_set_stream_options(camera.get(), ARV_GV_STREAM_OPTION_PACKET_SOCKET_DISABLED);
-  arv_camera_set_frame_rate(camera.get(), 30.0, &error);
+  constexpr std::size_t kFramesPerSecond = 30;
+  arv_camera_set_frame_rate(camera.get(), static_cast<double>(kFramesPerSecond), &error);
   ASSERT_EQ(error, nullptr) << error->message;
   GPtr<ArvStream> stream(arv_camera_create_stream(camera.get(), nullptr, nullptr, &error));
   ASSERT_TRUE(stream) << (error ? error->message : "no stream");
@@ -53,11 +54,17 @@ TEST(AravisFakeCameraStamps, MapOntoSystemTime) {
   arv_camera_start_acquisition(camera.get(), &error);
   ASSERT_EQ(error, nullptr) << error->message;
 
-  auto mapper = ClockMapper::create(ClockMapperConfig{});
+  const ClockMapperConfig config{};
+  auto mapper = ClockMapper::create(config);
   ASSERT_TRUE(mapper) << mapper.error().message;
+  // The scatter is judged once the mapper's window spans min_hull_span_ns (10 s), from where it trusts the
+  // skew of its hull. Over 3 s, that skew alone swung the mapped time by 0.4-0.7 ms and failed 2 runs in 10.
+  const std::size_t judged_from =
+      kFramesPerSecond * static_cast<std::size_t>(config.envelope.min_hull_span_ns / 1'000'000'000 + 1);
+  const std::size_t wanted = judged_from + 3 * kFramesPerSecond;
   std::vector<Stamped> frames;
   int timeouts = 0;
-  while (frames.size() < 180 && timeouts < 10) {
+  while (frames.size() < wanted && timeouts < 10) {
     ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream.get(), 1'000'000);
     if (buffer == nullptr) {
       ++timeouts;
@@ -74,7 +81,8 @@ TEST(AravisFakeCameraStamps, MapOntoSystemTime) {
     arv_stream_push_buffer(stream.get(), buffer);
   }
   arv_camera_stop_acquisition(camera.get(), nullptr);
-  ASSERT_GE(frames.size(), 150u) << "too few frames arrived (" << timeouts << " timeouts)";
+  ASSERT_GE(frames.size(), wanted - kFramesPerSecond)
+      << "too few frames arrived (" << timeouts << " timeouts)";
   EXPECT_TRUE(mapper->ready());
 
   std::vector<std::int64_t> mapped_offsets;
@@ -84,7 +92,7 @@ TEST(AravisFakeCameraStamps, MapOntoSystemTime) {
     EXPECT_GT(f.mapped_ns, frames[i - 1].mapped_ns) << "frame " << i;
     EXPECT_GE(f.mapped_ns, f.device_ns - 1'000'000) << "frame " << i;
     EXPECT_LE(f.mapped_ns, f.arrival_ns + 100'000) << "frame " << i;
-    if (i < 90) continue;  // the scatter is judged once the mapper has 3 s of stamps
+    if (i < judged_from) continue;
     mapped_offsets.push_back(f.mapped_ns - f.device_ns);
     arrival_offsets.push_back(f.arrival_ns - f.device_ns);
   }
