@@ -20,6 +20,7 @@ include(RavonSanitizers)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d video highgui)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
 find_package(tl-expected REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -6,8 +6,8 @@ set(RAVON_LAYER_ALLOWED_timesync "hal")
 set(RAVON_LAYER_ALLOWED_drivers "hal;timesync;drivers")
 set(RAVON_LAYER_ALLOWED_mocks "hal;timesync;drivers;mocks")
 
-# vo may link only hal, OpenCV and Eigen (and the header-only tl::expected that hal's types use).
-set(RAVON_VO_EXTERNAL_ALLOWED "Eigen3::Eigen;tl::expected;opencv_.*")
+# vo may link only hal, OpenCV, Eigen and Ceres (and the header-only tl::expected that hal's types use).
+set(RAVON_VO_EXTERNAL_ALLOWED "Eigen3::Eigen;tl::expected;opencv_.*;Ceres::ceres")
 
 function(_ravon_layer_of target out)
   string(REGEX REPLACE "^ravon_" "" name ${target})
@@ -68,7 +68,7 @@ function(ravon_check_layer_rules)
           endif()
         endforeach()
         if(NOT ok)
-          message(FATAL_ERROR "Layer rule broken: ${target} links ${lib}; vo may link only hal, OpenCV and Eigen")
+          message(FATAL_ERROR "Layer rule broken: ${target} links ${lib}; vo may link only hal, OpenCV, Eigen and Ceres")
         endif()
       endif()
     endforeach()

@@ -11,9 +11,11 @@ ravon_add_test(vo_tests
     preemptive_ransac_test.cpp
     rectifier_test.cpp
     rigid_solver_test.cpp
+    sliding_window_test.cpp
     stereo_matcher_test.cpp
     stereo_odometry_test.cpp
     temporal_tracker_test.cpp
+    window_factors_test.cpp
   LINKS vo_test_synthetic ravon::vo)
 
 # Runs the real data in ../shared/data (skipped without it); ~2 s in a normal build.

@@ -86,6 +86,9 @@ MotionPrior camera_prior(const OdometryDelta& delta, const Eigen::Isometry3d& ve
     jacobian.col(i) = (plus - minus) / (2 * kStep);
   }
   prior.covariance = jacobian * vehicle * jacobian.transpose();
+  prior.has_wheels = true;
+  prior.vehicle_delta = vehicle_delta;
+  prior.vehicle_covariance = vehicle;
   prior.wheel_directions << jacobian.col(0), jacobian.col(5);
   return prior;
 }

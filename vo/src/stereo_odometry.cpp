@@ -5,6 +5,7 @@
 
 #include "vo/hal_transform.hpp"
 #include "vo/parallel_chunks.hpp"
+#include "vo/sliding_window.hpp"
 
 namespace ravon::vo {
 namespace {
@@ -24,6 +25,17 @@ double rotation_deg(const Eigen::Isometry3d& m) {
 
 hal::Result<StereoOdometry> StereoOdometry::create(const hal::StereoCalibration& calibration,
                                                    const OdometryParams& params) {
+  if (params.estimator == Estimator::kWindow &&
+      (params.window.keyframes < 1 || params.window.keyframes > 30)) {
+    return tl::unexpected(hal::Error{hal::ErrorCode::kConfig, "vo.window.keyframes must be 1 to 30, not " +
+                                                                  std::to_string(params.window.keyframes)});
+  }
+  if (params.estimator == Estimator::kWindow &&
+      (params.window.max_iterations < 1 || !(params.window.pixel_sigma_px > 0) ||
+       !(params.window.huber_px > 0))) {
+    return tl::unexpected(hal::Error{
+        hal::ErrorCode::kConfig, "vo.window: max_iterations, pixel_sigma_px and huber_px must be positive"});
+  }
   auto rectifier = Rectifier::create(calibration);
   if (!rectifier) return tl::unexpected(rectifier.error());
   return StereoOdometry(*rectifier, calibration, params);
@@ -40,12 +52,16 @@ StereoOdometry::StereoOdometry(const Rectifier& rectifier, const hal::StereoCali
       refiner_(params.refine, rectifier.geometry()),
       offset_(params.refine.offset_window_frames, params.refine.offset_prior_sigma_px) {
   vehicle_from_camera_ = to_isometry(calibration.body_from_left) * rectifier.left_raw_from_rectified();
+  if (params.estimator == Estimator::kWindow) {
+    window_ = std::make_unique<SlidingWindow>(params.window, rectifier.geometry(), vehicle_from_camera_);
+  }
   const std::size_t capacity =
       static_cast<std::size_t>(detector_.bucket_count() * params.detector.features_per_bucket) * 2;
   for (auto* v : {&key_points_, &seeds_, &current_points_, &match_points_}) v->reserve(capacity);
   for (auto* v : {&key_has_stereo_, &tracked_, &match_ok_, &inliers_, &current_has_stereo_})
     v->reserve(capacity);
   key_observations_.reserve(capacity);
+  key_landmarks_.reserve(capacity);
   match_observations_.reserve(capacity);
   current_observations_.reserve(capacity);
   guesses_.reserve(capacity);
@@ -55,6 +71,10 @@ StereoOdometry::StereoOdometry(const Rectifier& rectifier, const hal::StereoCali
   verdicts_.reserve(capacity);
   report_.tracks.reserve(capacity);
 }
+
+StereoOdometry::StereoOdometry(StereoOdometry&&) noexcept = default;
+StereoOdometry& StereoOdometry::operator=(StereoOdometry&&) noexcept = default;
+StereoOdometry::~StereoOdometry() = default;
 
 StepResult StereoOdometry::step(const hal::StereoFrame& frame, const MotionPrior* prior) {
   auto view = [](const hal::Image& image) {
@@ -111,6 +131,7 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
       0;
   report_.reprojection_rms_px = 0;
   report_.disparity_offset_px = offset_.value();
+  report_.window = {};
 
   if (left_raw.empty() || right_raw.empty()) return fail(FailureReason::kEmptyImage, start);
   if (left_raw.type() != CV_8UC1 || right_raw.type() != CV_8UC1) {
@@ -158,6 +179,7 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
   if (!has_keyframe_) {
     key_points_.clear();
     start_keyframe(0);
+    restart_window();
     report_.times.detect_ms = ms_since(mark);
     report_.features = static_cast<int>(key_points_.size());
     report_.ok = true;
@@ -214,17 +236,22 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
     key_to_previous_.setIdentity();
     key_points_.clear();
     start_keyframe(0);
+    restart_window();
     report_.times.detect_ms = ms_since(mark);
     return fail(reason, start);
   }
   report_.ok = true;
+  if (window_) refine_in_window(key_to_current, prior);
   if (!keep_keyframe(key_to_current)) {
+    if (window_) window_->end_frame(true);
     keep_inlier_tracks();
     key_pose_ = key_pose_ * key_to_current.inverse();
     start_keyframe(key_points_.size());
     report_.times.detect_ms = ms_since(mark);
     report_.new_keyframe = true;
-    const Eigen::Isometry3d delta = key_to_current * key_to_previous_.inverse();
+    // The window may have moved the keyframe under the previous pose: the delta is from the pose reported.
+    const Eigen::Isometry3d delta =
+        window_ ? key_pose_.inverse() * camera_pose_ : key_to_current * key_to_previous_.inverse();
     key_to_previous_.setIdentity();
     camera_pose_ = key_pose_;
     report_.times.total_ms = ms_since(mark) + std::chrono::duration<double, std::milli>(mark - start).count();
@@ -233,23 +260,63 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
     result.camera_pose = camera_pose_;
     result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
     result.camera_delta = delta;
+    add_covariance(result);
     last_delta_ = delta;
     has_velocity_ = true;
     return result;
   }
+  if (window_) window_->end_frame(false);
   return finish(key_to_current, start);
+}
+
+void StereoOdometry::restart_window() {
+  if (window_) window_->reset(key_pose_, covariance_);
+}
+
+void StereoOdometry::refine_in_window(Eigen::Isometry3d& key_to_current, const MotionPrior* prior) {
+  // The window takes the estimate's inliers; where the filter replaced vision's pose, the tracks consistent
+  // with the motion that replaced it.
+  if (report_.filter_overruled) ransac_.classify(correspondences_, key_to_current, offset_.value(), inliers_);
+  const bool wheels = prior != nullptr && !report_.prior_distrusted;
+  window_->begin_frame(key_pose_ * key_to_current.inverse(), wheels ? prior : nullptr);
+  for (std::size_t k = 0; k < correspondences_.size(); ++k) {
+    if (!inliers_[k]) continue;
+    const Correspondence& c = correspondences_[k];
+    window_->observe(key_landmarks_[c.track], c.previous, c.current);
+  }
+  const WindowSolution solution = window_->solve(offset_.value(), report_.window);
+  key_pose_ = solution.keyframe;
+  key_to_current = solution.current.inverse() * key_pose_;
+  covariance_ = solution.covariance;
+}
+
+void StereoOdometry::add_covariance(StepResult& result) const {
+  if (!window_) return;
+  result.camera_covariance = covariance_;
+  // vehicle_pose = V * camera_pose * V^-1: the same perturbation seen through the extrinsics.
+  const Eigen::Matrix3d& r = vehicle_from_camera_.linear();
+  const Eigen::Vector3d moved = result.vehicle_pose.linear() * vehicle_from_camera_.translation();
+  Eigen::Matrix3d skew;
+  skew << 0, -moved.z(), moved.y(), moved.z(), 0, -moved.x(), -moved.y(), moved.x(), 0;
+  Matrix6d j = Matrix6d::Zero();
+  j.topLeftCorner<3, 3>() = r;
+  j.topRightCorner<3, 3>() = skew * r;
+  j.bottomRightCorner<3, 3>() = r;
+  result.vehicle_covariance = j * covariance_ * j.transpose();
 }
 
 StepResult StereoOdometry::finish(const Eigen::Isometry3d& key_to_current, Clock::time_point start) {
   StepResult result;
   result.ok = true;
-  result.camera_delta = key_to_current * key_to_previous_.inverse();
+  const Eigen::Isometry3d pose = key_pose_ * key_to_current.inverse();
+  result.camera_delta = window_ ? pose.inverse() * camera_pose_ : key_to_current * key_to_previous_.inverse();
   last_delta_ = result.camera_delta;
   has_velocity_ = true;
   key_to_previous_ = key_to_current;
-  camera_pose_ = key_pose_ * key_to_current.inverse();
+  camera_pose_ = pose;
   result.camera_pose = camera_pose_;
   result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
+  add_covariance(result);
   report_.times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return result;
 }
@@ -404,12 +471,14 @@ void StereoOdometry::keep_inlier_tracks() {
     if (report_.tracks[i].status != TrackStatus::kInlier) continue;
     key_points_[kept] = current_points_[i];
     key_observations_[kept] = current_observations_[i];
+    key_landmarks_[kept] = key_landmarks_[i];
     key_has_stereo_[kept] = 1;
     ++kept;
   }
   key_points_.resize(kept);
   key_observations_.resize(kept);
   key_has_stereo_.resize(kept);
+  key_landmarks_.resize(kept);
 }
 
 void StereoOdometry::start_keyframe(std::size_t kept) {
@@ -422,6 +491,8 @@ void StereoOdometry::start_keyframe(std::size_t kept) {
                  match_ok_);
   key_observations_.resize(key_points_.size());
   key_has_stereo_.resize(key_points_.size());
+  key_landmarks_.resize(kept);
+  while (key_landmarks_.size() < key_points_.size()) key_landmarks_.push_back(next_landmark_++);
   for (std::size_t k = 0; k < match_points_.size(); ++k) {
     key_observations_[kept + k] = match_observations_[k];
     key_has_stereo_[kept + k] = match_ok_[k];

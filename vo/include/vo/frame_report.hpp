@@ -42,6 +42,19 @@ struct StageTimes {
          detect_ms = 0, total_ms = 0;
 };
 
+// What the sliding window did on this frame (DESIGN.md step 8b); all zero with the two-frame estimator.
+struct WindowReport {
+  bool active = false;   // the window refined this frame's pose
+  int frames = 0;        // poses in the problem, the current frame's included
+  int landmarks = 0;     // tracks the problem held
+  int observations = 0;  // stereo reprojection factors
+  int wheel_factors = 0;
+  bool wheel_factor = false;  // this frame's odometry factor was in the problem
+  double wheel_weight = 0;    // the scale of its information (0 where absent)
+  int iterations = 0;
+  double solve_ms = 0;  // problem, solve and covariance
+};
+
 struct FrameReport {
   std::uint64_t sequence = 0;
   bool ok = false;
@@ -59,6 +72,7 @@ struct FrameReport {
   double disparity_offset_px = 0;
   double gain_correction = 1;  // the brightness factor applied to match the keyframe
   StageTimes times;
+  WindowReport window;
   std::vector<TrackReport> tracks;
 };
 

@@ -69,7 +69,31 @@ struct FailureParams {
   double gain_tolerance = 0.04;   // brightness changes beyond this share are compensated
 };
 
+enum class Estimator : std::uint8_t {
+  kTwoFrame,  // the paper's: each frame's pose from its tracks to the keyframe alone
+  kWindow,    // the sliding window (DESIGN.md step 8b) refines the two-frame estimate
+};
+const char* to_string(Estimator estimator);
+// "two-frame" or "window"; false for anything else.
+bool parse_estimator(const char* text, Estimator& estimator);
+
+struct WindowParams {
+  int keyframes = 6;  // poses in the window besides the current frame's
+  int max_iterations = 4;
+  double pixel_sigma_px = 0.5;
+  double huber_px = 1.0;
+  // A landmark's observation whose reprojection at the initial estimate is further off than this never
+  // enters the problem: the front end's inliers are within a few pixels, so it can only be a bad track.
+  double max_initial_error_px = 8.0;
+  bool wheel_factor = true;
+  // Odometry samples further from the frame than this (old, or interpolated across a long gap) have their
+  // factor's information scaled by (full_weight_age_s / age)^2.
+  double full_weight_age_s = 0.02;
+};
+
 struct OdometryParams {
+  Estimator estimator = Estimator::kTwoFrame;
+  WindowParams window;
   DetectorParams detector;
   TrackerParams tracker;
   StereoParams stereo;

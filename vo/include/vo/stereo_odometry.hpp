@@ -10,7 +10,9 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "hal/calibration.hpp"
@@ -31,6 +33,9 @@
 
 namespace ravon::vo {
 
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+class SlidingWindow;
+
 struct StepResult {
   bool ok = false;
   FailureReason failure = FailureReason::kNone;
@@ -40,12 +45,18 @@ struct StepResult {
   Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();
   // The camera motion since the previous step: maps points in the previous camera frame into the current.
   Eigen::Isometry3d camera_delta = Eigen::Isometry3d::Identity();
+  // The window estimator's absolute covariances of camera_pose and vehicle_pose, of a (dt, dphi)
+  // perturbation in the world frame (window_pose.hpp); absent with the two-frame estimator.
+  std::optional<Matrix6d> camera_covariance, vehicle_covariance;
 };
 
 class StereoOdometry {
  public:
   static hal::Result<StereoOdometry> create(const hal::StereoCalibration& calibration,
                                             const OdometryParams& params = {});
+  StereoOdometry(StereoOdometry&&) noexcept;
+  StereoOdometry& operator=(StereoOdometry&&) noexcept;
+  ~StereoOdometry();
 
   // Mono8 frames only; the images are viewed, not copied.
   StepResult step(const hal::StereoFrame& frame, const MotionPrior* prior = nullptr);
@@ -76,6 +87,10 @@ class StereoOdometry {
   void retriangulate();
   bool keep_keyframe(const Eigen::Isometry3d& key_to_current) const;
   void keep_inlier_tracks();
+  void restart_window();
+  // Fuses the step in the window: refines key_pose_ and `key_to_current`.
+  void refine_in_window(Eigen::Isometry3d& key_to_current, const MotionPrior* prior);
+  void add_covariance(StepResult& result) const;
 
   OdometryParams params_;
   Rectifier rectifier_;
@@ -98,6 +113,8 @@ class StereoOdometry {
   std::vector<cv::Point2f> key_points_;
   std::vector<StereoObservation> key_observations_;
   std::vector<std::uint8_t> key_has_stereo_;
+  std::vector<std::uint32_t> key_landmarks_;  // each key point's track id, which the window knows it by
+  std::uint32_t next_landmark_ = 0;
   bool has_keyframe_ = false;
 
   std::vector<cv::Point2f> seeds_, current_points_, match_points_;
@@ -115,6 +132,8 @@ class StereoOdometry {
   Eigen::Isometry3d camera_pose_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d last_delta_ = Eigen::Isometry3d::Identity();  // the previous step's motion
   bool has_velocity_ = false;
+  std::unique_ptr<SlidingWindow> window_;  // the window estimator's, else null
+  Matrix6d covariance_ = Matrix6d::Zero();
   FrameReport report_;
 };
 
