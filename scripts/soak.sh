@@ -95,7 +95,7 @@ for ((i = 0; i < 600; ++i)); do
 done
 grep -q '^ready' "$work/fake-stereo.log" || { echo "ravon-fake-stereo not ready after 600 s" >&2; exit 1; }
 
-"$vo" --config "$rig" --no-window --output "$work/vo-out" >"$work/vo.log" 2>&1 &
+"$vo" --config "$rig" --no-display --output "$work/vo-out" >"$work/vo.log" 2>&1 &
 vo_pid=$!
 pids+=($vo_pid)
 rss_kb() { awk '/^VmRSS:/{print $2}' "/proc/$vo_pid/status" 2>/dev/null; }

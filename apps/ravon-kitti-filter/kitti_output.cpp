@@ -19,11 +19,11 @@ constexpr const char* kHeader =
     "percent,"
     "ate_m,rpe1_percent,failures,distrusted_frames,overruled_frames,wrong_flow_recall,wrong_flow_precision,"
     "scored_tracks,"
-    "truly_wrong_tracks,rejected_tracks,rejected_on_paste,inliers_on_paste";
+    "truly_wrong_tracks,rejected_tracks,rejected_on_paste,inliers_on_paste,estimator";
 
-const CellResult* find(const std::vector<CellResult>& cells, double coverage) {
+const CellResult* find(const std::vector<CellResult>& cells, double coverage, vo::Estimator estimator) {
   for (const CellResult& c : cells) {
-    if (std::abs(c.coverage_target - coverage) < 1e-9) return &c;
+    if (c.estimator == estimator && std::abs(c.coverage_target - coverage) < 1e-9) return &c;
   }
   return nullptr;
 }
@@ -42,9 +42,9 @@ std::string describe_odometry(const DerivedOdometry& odometry) {
   return line;
 }
 
-std::optional<Bar> bar(const std::vector<CellResult>& cells) {
-  const CellResult* clean = find(cells, 0);
-  const CellResult* pasted = find(cells, 0.25);
+std::optional<Bar> bar(const std::vector<CellResult>& cells, vo::Estimator estimator) {
+  const CellResult* clean = find(cells, 0, estimator);
+  const CellResult* pasted = find(cells, 0.25, estimator);
   if (!clean || !pasted) return std::nullopt;
   return Bar{clean->on.end_drift_percent, pasted->on.end_drift_percent};
 }
@@ -52,9 +52,9 @@ std::optional<Bar> bar(const std::vector<CellResult>& cells) {
 void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector<CellResult>& cells) {
   out << describe_odometry(run.odometry()) << '\n';
   char line[512];
-  std::snprintf(line, sizeof line, "%5s %5s %-6s %6s %7s %7s %7s %5s %6s %6s %7s %7s %7s %7s\n", "cov%",
-                "meas%", "mode", "frames", "drift%", "ATE_m", "RPE1%", "fails", "distr", "overr", "recall",
-                "precis", "wrong", "leaked");
+  std::snprintf(line, sizeof line, "%5s %5s %-6s %-9s %6s %7s %7s %7s %5s %6s %6s %7s %7s %7s %7s\n", "cov%",
+                "meas%", "mode", "estimator", "frames", "drift%", "ATE_m", "RPE1%", "fails", "distr", "overr",
+                "recall", "precis", "wrong", "leaked");
   out << line;
   for (const CellResult& c : cells) {
     for (const auto& [mode, m] : modes_of(c)) {
@@ -64,11 +64,11 @@ void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector
         std::snprintf(recall, sizeof recall, "%.3f", m->recall());
         std::snprintf(precision, sizeof precision, "%.3f", m->precision());
       }
-      std::snprintf(line, sizeof line,
-                    "%5.0f %5.1f %-6s %6d %7.3f %7.3f %7.3f %5d %6d %6d %7s %7s %7ld %7ld\n",
-                    100 * c.coverage_target, 100 * c.coverage_measured, to_string(mode), m->frames,
-                    m->end_drift_percent, m->ate_m, m->rpe1_percent, m->failures, m->distrusted_frames,
-                    m->overruled_frames, recall, precision, m->truly_wrong, m->inliers_on_paste);
+      std::snprintf(
+          line, sizeof line, "%5.0f %5.1f %-6s %-9s %6d %7.3f %7.3f %7.3f %5d %6d %6d %7s %7s %7ld %7ld\n",
+          100 * c.coverage_target, 100 * c.coverage_measured, to_string(mode), vo::to_string(c.estimator),
+          m->frames, m->end_drift_percent, m->ate_m, m->rpe1_percent, m->failures, m->distrusted_frames,
+          m->overruled_frames, recall, precision, m->truly_wrong, m->inliers_on_paste);
       out << line;
     }
   }
@@ -81,12 +81,16 @@ void print_table(std::ostream& out, const KittiFilterRun& run, const std::vector
     out << "oracle: a control, not a filter: the filter-on prediction with the gate replaced by the paste "
            "mask (every track starting or ending on a patch dropped, no overrule).\n";
   }
-  if (const auto b = bar(cells)) {
-    std::snprintf(
-        line, sizeof line,
-        "bar (filter on, 25 %% pasted within 1.5 x its 0 %% drift): %.3f %% vs %.3f %% = %.2f x: %s\n",
-        b->drift_percent, b->clean_drift_percent, b->ratio(), b->met() ? "met" : "NOT met");
-    out << line;
+  for (const vo::Estimator estimator : {vo::Estimator::kTwoFrame, vo::Estimator::kWindow}) {
+    if (const auto b = bar(cells, estimator)) {
+      std::snprintf(
+          line, sizeof line,
+          "bar (%s, filter on, 25 %% pasted within 1.5 x its 0 %% drift): %.3f %% vs %.3f %% = %.2f "
+          "x: %s\n",
+          vo::to_string(estimator), b->drift_percent, b->clean_drift_percent, b->ratio(),
+          b->met() ? "met" : "NOT met");
+      out << line;
+    }
   }
 }
 
@@ -100,12 +104,12 @@ hal::Status write_csv(const std::string& path, const KittiFilterRun& run,
     std::snprintf(
         buffer, sizeof buffer,
         "derived_from_ground_truth,%llu,%llu,%.2f,%.4f,%s,%d,%.2f,%.4f,%.4f,%.4f,%d,%d,%d,%.4f,%.4f,%ld,%ld,"
-        "%ld,%ld,%ld",
+        "%ld,%ld,%ld,%s",
         static_cast<unsigned long long>(run.options().odometry.seed),
         static_cast<unsigned long long>(run.options().paste.seed), c.coverage_target, c.coverage_measured,
         to_string(mode), m.frames, m.path_length_m, m.end_drift_percent, m.ate_m, m.rpe1_percent, m.failures,
         m.distrusted_frames, m.overruled_frames, m.recall(), m.precision(), m.scored_tracks, m.truly_wrong,
-        m.rejected, m.rejected_on_paste, m.inliers_on_paste);
+        m.rejected, m.rejected_on_paste, m.inliers_on_paste, vo::to_string(c.estimator));
     return std::string(buffer);
   };
   for (const CellResult& c : cells) {
@@ -122,16 +126,17 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
       << "coverage_target,mode,frame,ok,new_keyframe,distrusted,overruled,stereo_matched,inliers,truly_wrong,"
          "wrong_rejected,rejected,rejected_on_paste,inliers_on_paste,gate_consistent,gate_wrong,gate_refined,"
          "rejected_consensus,consensus_cells,step_translation_error_mm,step_rotation_error_deg,prior_"
-         "translation_error_mm,prior_rotation_error_deg\n";
+         "translation_error_mm,prior_rotation_error_deg,estimator\n";
   for (const CellResult& c : cells) {
     for (const FrameRow& f : c.frame_log) {
       char buffer[384];
-      std::snprintf(
-          buffer, sizeof buffer, "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d,%s,%s",
-          c.coverage_target, to_string(f.mode), f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled,
-          f.stereo_matched, f.inliers, f.truly_wrong, f.wrong_rejected, f.rejected, f.rejected_on_paste,
-          f.inliers_on_paste, f.consistent, f.wrong, f.refined, f.rejected_consensus, f.consensus_cells,
-          eval::motion_error_fields(f.step).c_str(), eval::motion_error_fields(f.prior).c_str());
+      std::snprintf(buffer, sizeof buffer,
+                    "%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%ld,%ld,%ld,%ld,%ld,%d,%d,%d,%d,%d,%s,%s,%s",
+                    c.coverage_target, to_string(f.mode), f.frame, f.ok, f.new_keyframe, f.distrusted,
+                    f.overruled, f.stereo_matched, f.inliers, f.truly_wrong, f.wrong_rejected, f.rejected,
+                    f.rejected_on_paste, f.inliers_on_paste, f.consistent, f.wrong, f.refined,
+                    f.rejected_consensus, f.consensus_cells, eval::motion_error_fields(f.step).c_str(),
+                    eval::motion_error_fields(f.prior).c_str(), vo::to_string(c.estimator));
       file << buffer << '\n';
     }
   }

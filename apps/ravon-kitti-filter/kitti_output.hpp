@@ -29,6 +29,8 @@ struct Bar {
   double ratio() const { return clean_drift_percent > 0 ? drift_percent / clean_drift_percent : 0; }
   bool met() const { return drift_percent <= 1.5 * clean_drift_percent; }
 };
-std::optional<Bar> bar(const std::vector<CellResult>& cells);
+// From the cells of `estimator`.
+std::optional<Bar> bar(const std::vector<CellResult>& cells,
+                       vo::Estimator estimator = vo::Estimator::kTwoFrame);
 
 }  // namespace ravon::kitti_filter

@@ -183,7 +183,7 @@ hal::Result<KittiFilterRun> KittiFilterRun::create(const RunOptions& options) {
   return run;
 }
 
-hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
+hal::Result<CellResult> KittiFilterRun::run_cell(double coverage, vo::Estimator estimator) const {
   PasteOptions paste_options = options_.paste;
   paste_options.coverage = coverage;
   const hal::CameraIntrinsics& pinhole = calibration_.left;
@@ -195,7 +195,9 @@ hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
   modes.reserve(3);
   for (const FilterMode kind : {FilterMode::kOff, FilterMode::kOn, FilterMode::kOracle}) {
     if (kind == FilterMode::kOracle && !options_.oracle) continue;
-    auto odometry = vo::StereoOdometry::create(calibration_);
+    vo::OdometryParams params;
+    params.estimator = estimator;
+    auto odometry = vo::StereoOdometry::create(calibration_, params);
     if (!odometry) return tl::unexpected(odometry.error());
     modes.emplace_back(kind, std::move(*odometry));
   }
@@ -209,6 +211,7 @@ hal::Result<CellResult> KittiFilterRun::run_cell(double coverage) const {
   for (const auto& p : truth_) truth.push_back(vo::to_isometry(p.pose));
   const Scene scene{pinhole, baseline_m, truth, *paste};
   CellResult cell;
+  cell.estimator = estimator;
   cell.coverage_target = coverage;
   cell.coverage_measured = paste->mean_coverage();
   cv::Mat left, right, ids, overlay;

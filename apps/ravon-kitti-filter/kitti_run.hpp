@@ -19,6 +19,7 @@
 #include "pasted_disturbers.hpp"
 #include "trajectory_metrics.hpp"
 #include "vo/odometry_delta.hpp"
+#include "vo/params.hpp"
 
 namespace ravon::kitti_filter {
 
@@ -77,6 +78,7 @@ struct FrameRow {
 };
 
 struct CellResult {
+  vo::Estimator estimator = vo::Estimator::kTwoFrame;  // of every mode's VO
   double coverage_target = 0;
   double coverage_measured = 0;  // mean pasted share of the left image
   ModeResult off, on;
@@ -88,7 +90,7 @@ class KittiFilterRun {
  public:
   static hal::Result<KittiFilterRun> create(const RunOptions& options);
 
-  hal::Result<CellResult> run_cell(double coverage) const;
+  hal::Result<CellResult> run_cell(double coverage, vo::Estimator estimator = vo::Estimator::kTwoFrame) const;
 
   std::size_t frames() const { return left_.size(); }
   const std::vector<std::int64_t>& stamps_ns() const { return stamps_ns_; }

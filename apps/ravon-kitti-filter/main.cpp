@@ -74,6 +74,10 @@ int main(int argc, char** argv) {
       "folder to save the filter-on flow overlay of every frame as PNG (kept blue, rejected yellow)");
   app.add_option("--output", output, "folder for kitti_filter.csv, frames.csv (per step) and odometry.csv")
       ->capture_default_str();
+  std::vector<std::string> estimators{"two-frame", "window"};
+  app.add_option("--estimator", estimators, "VO estimators, each run on the same frames: two-frame, window")
+      ->check(CLI::IsMember({"two-frame", "window"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   options.sequence = sequence;
@@ -116,15 +120,18 @@ int main(int argc, char** argv) {
     }
     spdlog::info("{}", kf::describe_odometry(run->odometry()));
     std::vector<kf::CellResult> cells;
-    for (const double coverage : coverages) {
-      spdlog::info("running {} frames at {}% pasted coverage (paste seed {})", run->frames(), coverage,
-                   paste_seed);
-      auto cell = run->run_cell(coverage / 100);
-      if (!cell) {
-        spdlog::error("{}% coverage: {}", coverage, cell.error().message);
-        return 1;
+    for (const std::string& estimator : estimators) {
+      for (const double coverage : coverages) {
+        spdlog::info("running {} frames at {}% pasted coverage (paste seed {}), {} estimator", run->frames(),
+                     coverage, paste_seed, estimator);
+        auto cell = run->run_cell(coverage / 100, estimator == "window" ? ravon::vo::Estimator::kWindow
+                                                                        : ravon::vo::Estimator::kTwoFrame);
+        if (!cell) {
+          spdlog::error("{}% coverage: {}", coverage, cell.error().message);
+          return 1;
+        }
+        cells.push_back(*cell);
       }
-      cells.push_back(*cell);
     }
     std::cout << "paste seed " << paste_seed << ", ";
     kf::print_table(std::cout, *run, cells);

@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
       "--oracle", oracle,
       "also run the oracle control: the filter-on prediction with the gate replaced by the simulator's "
       "disturber masks (every track starting or ending on a disturber dropped, the pose never overruled)");
+  std::vector<std::string> estimators{"two-frame", "window"};
+  app.add_option("--estimator", estimators, "VO estimators, each run on the same frames: two-frame, window")
+      ->check(CLI::IsMember({"two-frame", "window"}))
+      ->capture_default_str();
   std::string overlays;
   app.add_option("--overlays", overlays,
                  "folder to save the filter-on flow overlay of every frame as PNG (kept flow blue, rejected "
@@ -61,20 +65,25 @@ int main(int argc, char** argv) {
         spdlog::error("--coverage {}: must lie in 0..100", coverage);
         return 2;
       }
-      ravon::sweep::RunOptions options{.scenario = *scenario,
-                                       .seed = seed,
-                                       .coverage = coverage / 100,
-                                       .width = width,
-                                       .height = height,
-                                       .overlay_dir = overlays,
-                                       .oracle = oracle};
-      spdlog::info("running {} at {}% coverage", name, coverage);
-      auto cell = ravon::sweep::run_cell(options);
-      if (!cell) {
-        spdlog::error("{} at {}%: {}", name, coverage, cell.error().message);
-        return 1;
+      for (const std::string& estimator : estimators) {
+        ravon::sweep::RunOptions options{.scenario = *scenario,
+                                         .seed = seed,
+                                         .coverage = coverage / 100,
+                                         .width = width,
+                                         .height = height,
+                                         .overlay_dir = overlays,
+                                         .oracle = oracle,
+                                         .estimator = estimator == "window"
+                                                          ? ravon::vo::Estimator::kWindow
+                                                          : ravon::vo::Estimator::kTwoFrame};
+        spdlog::info("running {} at {}% coverage, {} estimator", name, coverage, estimator);
+        auto cell = ravon::sweep::run_cell(options);
+        if (!cell) {
+          spdlog::error("{} at {}%: {}", name, coverage, cell.error().message);
+          return 1;
+        }
+        cells.push_back(*cell);
       }
-      cells.push_back(*cell);
     }
   }
   ravon::sweep::print_table(std::cout, cells);

@@ -20,17 +20,19 @@ constexpr const char* kHeader =
     "scenario,seed,coverage_target,coverage_measured,mode,frames,path_m,end_drift_percent,ate_m,failures,"
     "wrong_flow_recall,wrong_flow_precision,truly_wrong_tracks,rejected_tracks,slip_frames,slip_frames_"
     "flagged,"
-    "distrusted_frames,stuck_frames,stuck_frames_flagged,overruled_frames,bridged_frames,median_step_ms";
+    "distrusted_frames,stuck_frames,stuck_frames_flagged,overruled_frames,bridged_frames,median_step_ms,"
+    "estimator";
 
 std::string row(const CellResult& c, FilterMode mode, const ModeResult& m) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%d,%d,%.1f",
+                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%d,%d,%.1f,%s",
                 mocks::sim::to_string(c.options.scenario), static_cast<unsigned long long>(c.options.seed),
                 c.options.coverage, c.measured_coverage, to_string(mode), m.frames, m.path_length_m,
                 m.end_drift_percent, m.ate_m, m.failures, m.recall(), m.precision(), m.truly_wrong,
                 m.rejected, m.slip_frames, m.slip_frames_flagged, m.distrusted_frames, m.stuck_frames,
-                m.stuck_frames_flagged, m.overruled_frames, m.bridged_frames, m.median_step_ms);
+                m.stuck_frames_flagged, m.overruled_frames, m.bridged_frames, m.median_step_ms,
+                vo::to_string(c.options.estimator));
   return buffer;
 }
 
@@ -38,18 +40,18 @@ std::string row(const CellResult& c, FilterMode mode, const ModeResult& m) {
 
 void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-8s %5s %5s %-6s %6s %7s %7s %5s %5s %5s %7s %7s %8s %8s %6s\n",
-                "scenario", "cov%", "meas%", "mode", "frames", "drift%", "ATE_m", "fails", "overr", "bridg",
-                "recall", "precis", "slipfr", "flagged", "ms");
+  std::snprintf(line, sizeof line, "%-8s %5s %5s %-6s %-9s %6s %7s %7s %5s %5s %5s %7s %7s %8s %8s %6s\n",
+                "scenario", "cov%", "meas%", "mode", "estimator", "frames", "drift%", "ATE_m", "fails",
+                "overr", "bridg", "recall", "precis", "slipfr", "flagged", "ms");
   out << line;
   for (const CellResult& c : cells) {
     for (const auto& [mode, m] : modes_of(c)) {
       std::snprintf(line, sizeof line,
-                    "%-8s %5.0f %5.1f %-6s %6d %7.2f %7.3f %5d %5d %5d %7.3f %7.3f %8d %8d %6.1f\n",
+                    "%-8s %5.0f %5.1f %-6s %-9s %6d %7.2f %7.3f %5d %5d %5d %7.3f %7.3f %8d %8d %6.1f\n",
                     mocks::sim::to_string(c.options.scenario), 100 * c.options.coverage,
-                    100 * c.measured_coverage, to_string(mode), m->frames, m->end_drift_percent, m->ate_m,
-                    m->failures, m->overruled_frames, m->bridged_frames, m->recall(), m->precision(),
-                    m->slip_frames, m->slip_frames_flagged, m->median_step_ms);
+                    100 * c.measured_coverage, to_string(mode), vo::to_string(c.options.estimator), m->frames,
+                    m->end_drift_percent, m->ate_m, m->failures, m->overruled_frames, m->bridged_frames,
+                    m->recall(), m->precision(), m->slip_frames, m->slip_frames_flagged, m->median_step_ms);
       out << line;
     }
   }
@@ -81,16 +83,17 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
   if (!file) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "cannot open " + path + " for writing"});
   file << "scenario,seed,coverage_target,mode,frame,ok,new_keyframe,distrusted,overruled,inliers,truly_wrong_"
           "inliers,step_translation_error_mm,step_rotation_error_deg,prior_translation_error_mm,prior_"
-          "rotation_error_deg,gate_consistent,gate_wrong,gate_refined\n";
+          "rotation_error_deg,gate_consistent,gate_wrong,gate_refined,estimator\n";
   for (const CellResult& c : cells) {
     for (const FrameRow& f : c.frame_log) {
       char buffer[384];
-      std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%s,%s,%d,%d,%d",
+      std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%s,%s,%d,%d,%d,%s",
                     mocks::sim::to_string(c.options.scenario),
                     static_cast<unsigned long long>(c.options.seed), c.options.coverage, to_string(f.mode),
                     f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled, f.inliers,
                     f.truly_wrong_inliers, eval::motion_error_fields(f.step).c_str(),
-                    eval::motion_error_fields(f.prior).c_str(), f.consistent, f.wrong, f.refined);
+                    eval::motion_error_fields(f.prior).c_str(), f.consistent, f.wrong, f.refined,
+                    vo::to_string(c.options.estimator));
       file << buffer << '\n';
     }
   }

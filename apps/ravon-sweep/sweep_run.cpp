@@ -128,7 +128,9 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   modes.reserve(3);
   for (const FilterMode kind : {FilterMode::kOff, FilterMode::kOn, FilterMode::kOracle}) {
     if (kind == FilterMode::kOracle && !options.oracle) continue;
-    auto odometry = vo::StereoOdometry::create((*world)->calibration());
+    vo::OdometryParams params;
+    params.estimator = options.estimator;
+    auto odometry = vo::StereoOdometry::create((*world)->calibration(), params);
     if (!odometry) return tl::unexpected(odometry.error());
     modes.emplace_back(kind, std::move(*odometry));
   }

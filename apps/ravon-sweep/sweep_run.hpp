@@ -12,6 +12,7 @@
 #include "hal/result.hpp"
 #include "mocks/sim/config.hpp"
 #include "trajectory_metrics.hpp"
+#include "vo/params.hpp"
 
 namespace ravon::sweep {
 
@@ -23,6 +24,7 @@ struct RunOptions {
   int height = 480;
   std::string overlay_dir;  // when set, the filter-on flow overlay of every frame is saved there as PNG
   bool oracle = false;      // also run the oracle control
+  vo::Estimator estimator = vo::Estimator::kTwoFrame;  // of every mode's VO
 };
 
 struct ModeResult {

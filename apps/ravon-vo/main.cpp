@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <map>
 #include <opencv2/core/utility.hpp>
 #include <optional>
 #include <string>
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
   double disturbers = 0;
   int threads = 1;
   std::size_t max_frames = 0, queue_capacity = 4;
-  bool no_window = false;
+  bool no_display = false;
+  std::optional<vo::Estimator> estimator;
   auto* config =
       app.add_option("--config", config_file, "rig file (apps/rig/examples/{sim,bench,vehicle}.yaml)")
           ->check(CLI::ExistingFile);
@@ -48,7 +50,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--overlay", overlay_dir,
                  "write each frame's flow overlay (kept blue, rejected yellow) here");
-  app.add_flag("--no-window", no_window, "no live window even when $DISPLAY is set");
+  app.add_flag("--no-display", no_display, "no live view even when $DISPLAY is set");
+  // The old spelling, which read as if it turned the window estimator off.
+  app.add_flag("--no-window", no_display)->group("");
+  app.add_option("--estimator", estimator,
+                 "two-frame (the paper's) or window (the sliding window); default: the rig's vo.estimator")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, vo::Estimator>{
+          {"two-frame", vo::Estimator::kTwoFrame}, {"window", vo::Estimator::kWindow}}));
   app.add_option("--threads", threads, "OpenCV threads: 1 or 2")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
@@ -88,6 +96,7 @@ int main(int argc, char** argv) {
     rig = apps::simulated_rig(world);
   }
 
+  if (estimator) rig.vo.estimator = *estimator;
   auto setup = apps::open_rig(rig, dds_odometry);
   if (!setup) {
     spdlog::error("{}", setup.error().message);
@@ -100,7 +109,7 @@ int main(int argc, char** argv) {
                : setup->feed ? rig::to_string(rig.can.backend)
                              : "none");
 
-  const bool display = std::getenv("DISPLAY") != nullptr && !no_window;
+  const bool display = std::getenv("DISPLAY") != nullptr && !no_display;
   apps::OutputOptions output;
   output.folder = output_dir;
   if (!overlay_dir.empty()) output.overlay_folder = overlay_dir;
@@ -112,6 +121,7 @@ int main(int argc, char** argv) {
   output.description = frames.description();
   output.ntp = rig.time.ntp;
   output.odometry = setup->feed != nullptr;
+  output.estimator = rig.vo.estimator;
   auto outputs = apps::Outputs::open(output, setup->vehicle_from_camera);
   if (!outputs) {
     spdlog::error("{}", outputs.error().message);

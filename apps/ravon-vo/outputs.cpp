@@ -66,11 +66,16 @@ hal::Result<std::unique_ptr<Outputs>> Outputs::open(const OutputOptions& options
   auto kitti =
       eval::TrajectoryWriter::open(options.folder / "trajectory.kitti", eval::TrajectoryFormat::kKitti);
   if (!kitti) return tl::unexpected(kitti.error());
-  TrajectoryFiles files{std::move(*tum), std::move(*kitti), std::nullopt};
+  TrajectoryFiles files{std::move(*tum), std::move(*kitti), std::nullopt, std::nullopt};
   if (options.odometry) {
     auto wheels = eval::TrajectoryWriter::open(options.folder / "wheels.tum", eval::TrajectoryFormat::kTum);
     if (!wheels) return tl::unexpected(wheels.error());
     files.wheels = std::move(*wheels);
+  }
+  if (options.estimator == vo::Estimator::kWindow) {
+    auto covariance = CovarianceLog::open(options.folder / "trajectory.cov");
+    if (!covariance) return tl::unexpected(covariance.error());
+    files.covariance = std::move(*covariance);
   }
   return std::unique_ptr<Outputs>(
       new Outputs(options, std::move(*log), std::move(files), vehicle_from_camera));
@@ -117,6 +122,8 @@ void Outputs::on_pose(const PoseRecord& record) {
   ++poses_;
   files_.tum.append(record.t_ns, pose);
   files_.kitti.append(record.t_ns, pose);
+  const auto& covariance = camera_truth ? record.camera_covariance : record.vehicle_covariance;
+  if (files_.covariance && covariance) files_.covariance->write(record.t_ns, *covariance);
   estimate_path_.add(pose);
   if (record.truth) {
     truth_.push_back(*record.truth);
@@ -129,6 +136,8 @@ void Outputs::on_pose(const PoseRecord& record) {
     }
   }
   step_.add(static_cast<std::int64_t>(record.report.times.total_ms * 1e6));
+  if (record.report.window.active)
+    window_.add(static_cast<std::int64_t>(record.report.window.solve_ms * 1e6));
   if (!record.overlay.empty()) {
     if (options_.overlay_folder) {
       char name[32];
@@ -189,13 +198,23 @@ bool Outputs::finish(const RunSummary& summary) {
       ok = false;
     }
   }
+  if (files_.covariance && !files_.covariance->close()) {
+    spdlog::error("{}: write failed", (out / "trajectory.cov").string());
+    ok = false;
+  }
   const bool camera_truth = options_.truth_frame == TruthFrame::kLeftCamera;
   std::printf(
       "frames %zu, vo failures %zu, camera lost %zu, vision only %zu, prior distrusted %zu, overruled by the "
       "filter %zu, clock steps %zu%s\n",
       summary.poses, summary.vo_failures, summary.camera_lost, summary.vision_only, summary.distrusted,
       summary.overruled, summary.clock_steps, summary.stopped ? " (stopped by a signal)" : "");
-  std::printf("median vo step %.2f ms\n", step_.percentile_ms(50));
+  std::printf("estimator %s, median vo step %.2f ms", vo::to_string(options_.estimator),
+              step_.percentile_ms(50));
+  if (options_.estimator == vo::Estimator::kWindow) {
+    std::printf(" (of it the window's solve %.2f ms, p99 %.2f ms)", window_.percentile_ms(50),
+                window_.percentile_ms(99));
+  }
+  std::printf("\n");
   for (const QueueReport& q : summary.queues) {
     std::printf("queue %-14s %-11s pushed %llu, dropped %llu, high water %zu\n", q.name.c_str(),
                 pipeline::to_string(q.policy), static_cast<unsigned long long>(q.statistics.pushed),

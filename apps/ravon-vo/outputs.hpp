@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "covariance_log.hpp"
 #include "frame_log.hpp"
 #include "odometry_input/wheel_trajectory.hpp"
 #include "pipeline/latency_stats.hpp"
@@ -29,7 +30,8 @@ struct OutputOptions {
   TruthFrame truth_frame = TruthFrame::kVehicle;
   std::string description;
   std::optional<timesync::ChronyMonitorConfig> ntp;
-  bool odometry = false;  // the rig has odometry: write its trajectory
+  bool odometry = false;                               // the rig has odometry: write its trajectory
+  vo::Estimator estimator = vo::Estimator::kTwoFrame;  // the window's: write trajectory.cov
 };
 
 class Outputs final : public PoseSink {
@@ -49,6 +51,7 @@ class Outputs final : public PoseSink {
   struct TrajectoryFiles {
     eval::TrajectoryWriter tum, kitti;
     std::optional<eval::TrajectoryWriter> wheels;
+    std::optional<CovarianceLog> covariance;
   };
   Outputs(const OutputOptions& options, FrameLog log, TrajectoryFiles files,
           const Eigen::Isometry3d& vehicle_from_camera);
@@ -62,7 +65,7 @@ class Outputs final : public PoseSink {
   std::size_t poses_ = 0;
   eval::Trajectory truth_, estimate_with_truth_;  // only sources with ground truth, which are finite
   ThinnedPath estimate_path_, wheel_path_;        // for the top view of a run without ground truth
-  pipeline::LatencyStats step_;
+  pipeline::LatencyStats step_, window_;
   bool write_failed_ = false;
   bool window_open_ = false;
   // The status line's window: poses and their inliers and wrong-flow tracks since it was last printed.

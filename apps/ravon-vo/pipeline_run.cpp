@@ -50,6 +50,7 @@ void copy_scalars(const vo::FrameReport& from, vo::FrameReport& to) {
   to.disparity_offset_px = from.disparity_offset_px;
   to.gain_correction = from.gain_correction;
   to.times = from.times;
+  to.window = from.window;
 }
 
 int wrong_flow_tracks(const vo::FrameReport& report) {
@@ -256,6 +257,8 @@ class Run {
           record.vo_ok = step.ok;
           if (step.ok) {
             delta = step.camera_delta;
+            record.camera_covariance = step.camera_covariance;
+            record.vehicle_covariance = step.vehicle_covariance;
           } else if (!first_frame) {
             ++summary_.vo_failures;
           }

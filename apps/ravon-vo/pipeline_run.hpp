@@ -33,6 +33,7 @@
 #include "vo/frame_report.hpp"
 #include "vo/odometry_gate.hpp"
 #include "vo/params.hpp"
+#include "vo/stereo_odometry.hpp"
 
 namespace ravon::apps {
 
@@ -75,6 +76,8 @@ struct PoseRecord {
   vo::FrameReport report;  // without the per-track list
   Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();   // world_from_camera (first frame)
   Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();  // world_from_vehicle (first frame)
+  // The window estimator's covariances of the two poses (vo::StepResult), on frames it estimated.
+  std::optional<vo::Matrix6d> camera_covariance, vehicle_covariance;
   std::optional<Eigen::Isometry3d> truth;
   std::optional<std::int64_t> exposure_to_pose_ns;  // sources stamped on this host's system clock
   std::int64_t ingest_to_pose_ns = 0;               // from the driver's receive to the pose

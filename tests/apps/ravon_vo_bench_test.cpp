@@ -67,7 +67,7 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
       aravis::testing::serve(rig, source, "both", {"--fps", "10", "--dsp-pty", (dir / "slcan").string()});
   ASSERT_TRUE(server.running()) << server.output();
   const std::string command = std::string(RAVON_VO_BINARY) + " --config " + (dir / "bench.yaml").string() +
-                              " --max-frames 150 --no-window --output " + (dir / "out").string() + " > " +
+                              " --max-frames 150 --no-display --output " + (dir / "out").string() + " > " +
                               (dir / "vo.log").string() + " 2>&1";
   const int status = std::system(command.c_str());
   server.stop();

@@ -62,7 +62,7 @@ TEST(RavonVoDdsOdometry, PriorsFromAnotherProcessGiveTheInProcessTrajectory) {
   const std::string topic = "/ravon_vo_dds_test_" + std::to_string(getpid()) + "/odom";
 
   const pid_t local =
-      spawn({RAVON_VO_BINARY, "--sim", "track20", "--no-window", "--output", (out / "local").string()},
+      spawn({RAVON_VO_BINARY, "--sim", "track20", "--no-display", "--output", (out / "local").string()},
             out / "local.log");
   ASSERT_EQ(wait_exit(local), 0) << lines_of(out / "local.log").size() << " log lines in "
                                  << out / "local.log";
@@ -70,7 +70,7 @@ TEST(RavonVoDdsOdometry, PriorsFromAnotherProcessGiveTheInProcessTrajectory) {
   const pid_t node =
       spawn({RAVON_ODOM_NODE_BINARY, "--source", "sim", "--scenario", "track20", "--topic", topic},
             out / "node.log");
-  const pid_t remote = spawn({RAVON_VO_BINARY, "--sim", "track20", "--no-window", "--odometry-dds", topic,
+  const pid_t remote = spawn({RAVON_VO_BINARY, "--sim", "track20", "--no-display", "--odometry-dds", topic,
                               "--output", (out / "remote").string()},
                              out / "remote.log");
   const int remote_exit = wait_exit(remote);

@@ -34,7 +34,7 @@ TEST_P(Stopped, RavonVoFlushesEveryFileCompletely) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     const std::string folder = out.string();
-    execl(RAVON_VO_BINARY, RAVON_VO_BINARY, "--sim", "track20", "--no-window", "--output", folder.c_str(),
+    execl(RAVON_VO_BINARY, RAVON_VO_BINARY, "--sim", "track20", "--no-display", "--output", folder.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }

@@ -1,7 +1,8 @@
 // Times the stereo VO step and its stages at KITTI's 1226x370, on one and on two threads
-// (cv::setNumThreads), and counts heap allocations per step after warm-up. Every malloc-family call in
-// the process is counted (operator new and OpenCV's cv::fastMalloc both end there), by interposing
-// glibc's allocator in this program.
+// (cv::setNumThreads), with the two-frame estimator and with the window (estimator:0 and :1, in the same
+// run), and counts heap allocations per step after warm-up (the window's Ceres problem allocates). Every
+// malloc-family call in the process is counted (operator new and OpenCV's cv::fastMalloc both end there), by
+// interposing glibc's allocator in this program.
 //
 //   RAVON_SHARED_DATA=../shared/data build/<dir>/tests/bench/vo_bench --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
@@ -110,7 +111,9 @@ void BM_VoStep(benchmark::State& state) {
     return;
   }
   cv::setNumThreads(static_cast<int>(state.range(0)));
-  auto odometry = vo::StereoOdometry::create(e->calibration);
+  vo::OdometryParams params;
+  params.estimator = state.range(1) == 1 ? vo::Estimator::kWindow : vo::Estimator::kTwoFrame;
+  auto odometry = vo::StereoOdometry::create(e->calibration, params);
   if (!odometry) {
     state.SkipWithError(odometry.error().message.c_str());
     return;
@@ -122,7 +125,7 @@ void BM_VoStep(benchmark::State& state) {
   };
   for (std::size_t i = 0; i < e->order.size(); ++i) step();  // warm-up: buffers reach their size
 
-  std::vector<double> total, pyramid, track, stereo, ransac, refine, detect;
+  std::vector<double> total, pyramid, track, stereo, ransac, refine, detect, window;
   long failures = 0;
   const long allocations_before = g_allocations.load();
   for (auto _ : state) {
@@ -137,6 +140,7 @@ void BM_VoStep(benchmark::State& state) {
     ransac.push_back(t.ransac_ms);
     refine.push_back(t.refine_ms);
     detect.push_back(t.detect_ms);
+    window.push_back(odometry->report().window.solve_ms);
   }
   const long allocations = g_allocations.load() - allocations_before;
   state.counters["allocs_per_step"] =
@@ -149,15 +153,15 @@ void BM_VoStep(benchmark::State& state) {
   state.counters["ransac_ms"] = median(ransac);
   state.counters["refine_ms"] = median(refine);
   state.counters["detect_ms"] = median(detect);
+  state.counters["window_ms"] = median(window);
   cv::setNumThreads(-1);
 }
 
 }  // namespace
 
 BENCHMARK(BM_VoStep)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "estimator"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);

@@ -168,7 +168,6 @@ void SlidingWindow::add_stereo_factors(ceres::Problem& problem, const WindowCame
     b.kind = BlockKind::kAnchor;
     b.landmark = l.index;
     blocks_.push_back(b);
-    problem.SetParameterLowerBound(&l.inverse_depth, 0, 1e-6);
   }
 }
 

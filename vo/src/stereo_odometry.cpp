@@ -241,7 +241,10 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
     return fail(reason, start);
   }
   report_.ok = true;
-  if (window_) refine_in_window(key_to_current, prior);
+  if (window_) {
+    refine_in_window(key_to_current, prior);
+    mark = Clock::now();
+  }
   if (!keep_keyframe(key_to_current)) {
     if (window_) window_->end_frame(true);
     keep_inlier_tracks();

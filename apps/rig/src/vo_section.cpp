@@ -78,6 +78,18 @@ void read_failure(YamlSection section, vo::FailureParams& p) {
   section.finish();
 }
 
+void read_window(YamlSection section, vo::WindowParams& p) {
+  read_positive(section, "keyframes", p.keyframes);
+  if (p.keyframes > 30) section.error("keyframes", "must be 30 or fewer, got " + shown(p.keyframes));
+  read_positive(section, "max_iterations", p.max_iterations);
+  read_positive(section, "pixel_sigma_px", p.pixel_sigma_px);
+  read_positive(section, "huber_px", p.huber_px);
+  read_positive(section, "max_initial_error_px", p.max_initial_error_px);
+  section.optional("wheel_factor", p.wheel_factor);
+  read_positive(section, "full_weight_age_s", p.full_weight_age_s);
+  section.finish();
+}
+
 void read_uncertainty(YamlSection section, vo::OdometryUncertainty& p) {
   read_at_least(section, "tilt_sigma_rad_per_m", p.tilt_sigma_rad_per_m, 0.0);
   read_at_least(section, "vertical_sigma_m_per_m", p.vertical_sigma_m_per_m, 0.0);
@@ -89,6 +101,10 @@ void read_uncertainty(YamlSection section, vo::OdometryUncertainty& p) {
 }  // namespace
 
 void read_vo(YamlSection section, vo::OdometryParams& params) {
+  static constexpr EnumNames<vo::Estimator, 2> kEstimators{
+      {{"two-frame", vo::Estimator::kTwoFrame}, {"window", vo::Estimator::kWindow}}};
+  read_enum(section, "estimator", params.estimator, kEstimators, false);
+  read_window(section.section("window"), params.window);
   read_detector(section.section("detector"), params.detector);
   read_tracker(section.section("tracker"), params.tracker);
   read_stereo(section.section("stereo"), params.stereo);

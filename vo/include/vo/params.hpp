@@ -73,9 +73,7 @@ enum class Estimator : std::uint8_t {
   kTwoFrame,  // the paper's: each frame's pose from its tracks to the keyframe alone
   kWindow,    // the sliding window (DESIGN.md step 8b) refines the two-frame estimate
 };
-const char* to_string(Estimator estimator);
-// "two-frame" or "window"; false for anything else.
-bool parse_estimator(const char* text, Estimator& estimator);
+const char* to_string(Estimator estimator);  // "two-frame" or "window"
 
 struct WindowParams {
   int keyframes = 6;  // poses in the window besides the current frame's
