@@ -168,7 +168,7 @@ int run(const Options& options, const sigset_t& signals) {
 int main(int argc, char** argv) {
   Options options;
   CLI::App app{
-      "Publishes wheel odometry (nav_msgs/Odometry, best-effort) over Cyclone DDS with ROS 2 naming: "
+      "Publishes wheel odometry (nav_msgs/Odometry, reliable, keep-last) over Cyclone DDS with ROS 2 naming: "
       "topic /odom is the DDS topic rt/odom. Ctrl-C stops it."};
   app.add_option("--topic", options.publisher.topic, "ROS 2 topic name of the odometry")
       ->capture_default_str();

@@ -14,3 +14,6 @@ ravon_add_test(dds_remote_odometry_vo_tests SOURCES remote_odometry_vo_test.cpp 
                LINKS ravon::odometry_input ravon::mocks_sim ravon::mocks_can ravon::vo LABELS threaded slow)
 target_compile_definitions(dds_remote_odometry_vo_tests PRIVATE RAVON_ODOM_NODE="$<TARGET_FILE:ravon-odom-node>")
 add_dependencies(dds_remote_odometry_vo_tests ravon-odom-node)
+
+# Every writer against a ROS 2 default reader and a SensorDataQoS one, and a reliable reader that stalls.
+ravon_add_test(dds_qos_tests SOURCES qos_test.cpp LINKS ravon::dds LABELS threaded)

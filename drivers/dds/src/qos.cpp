@@ -4,14 +4,14 @@ namespace ravon::drivers::dds {
 
 QosPtr make_qos(QosProfile profile) {
   QosPtr qos(dds_create_qos());
+  const dds_duration_t max_blocking = std::chrono::nanoseconds(kMaxBlockingTime).count();
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, max_blocking);
   switch (profile) {
     case QosProfile::kStream:
-      dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
       dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, kStreamHistoryDepth);
       dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
       break;
     case QosProfile::kStatus:
-      dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
       dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, kStatusHistoryDepth);
       dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       break;

@@ -1,5 +1,5 @@
 #pragma once
-// Publishes wheel odometry as nav_msgs/Odometry on a stream topic (best-effort, keep-last; qos.hpp).
+// Publishes wheel odometry as nav_msgs/Odometry on a stream topic (reliable, keep-last, volatile; qos.hpp).
 // One thread at a time.
 #include <chrono>
 #include <optional>

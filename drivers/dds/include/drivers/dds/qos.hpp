@@ -1,21 +1,25 @@
 #pragma once
-// The two QoS profiles of ravon's topics (README.md, "QoS"):
-//  - kStream for high-rate poses (wheel odometry, VO poses): best-effort, keep-last, volatile. A late
-//    or lost pose is worth nothing once the next one is there, and a reliable stream would make a slow
-//    reader hold the writer up. It matches a ROS 2 subscriber with rclcpp::SensorDataQoS().
-//  - kStatus for low-rate state (VO status, time health): reliable, keep-last, transient-local, so a reader
-//    that joins late (or restarts) still gets the latest state. A ROS 2 subscriber with the default QoS
-//    (reliable, volatile) matches it.
+// The two QoS profiles of ravon's topics (README.md, "QoS"). Both are reliable with keep-last history, so
+// that a ROS 2 reader with the default QoS (reliable, volatile, keep-last 10) and one with
+// rclcpp::SensorDataQoS() (best-effort, volatile, keep-last 5) both match every ravon writer:
+//  - kStream for high-rate poses (wheel odometry, VO poses): volatile. A late pose is worth little once
+//    the next one is there, so the writer keeps only the last few for retransmission.
+//  - kStatus for low-rate state (VO status, time health): transient-local, so a reader that joins late
+//    (or restarts) still gets the latest state.
+// A write blocks at most kMaxBlockingTime (then fails with a timeout), so that a reader that stops taking
+// samples never holds the CAN thread or the VO up for longer.
 #include <dds/dds.h>
 
+#include <chrono>
 #include <memory>
 
 namespace ravon::drivers::dds {
 
 enum class QosProfile { kStream, kStatus };
 
-inline constexpr int kStreamHistoryDepth = 8;  // absorbs a burst between two takes of the reader
-inline constexpr int kStatusHistoryDepth = 8;  // the latest states, one per clock or component
+inline constexpr int kStreamHistoryDepth = 10;  // absorbs a burst between two takes of the reader
+inline constexpr int kStatusHistoryDepth = 10;  // the latest states, one per clock or component
+inline constexpr std::chrono::milliseconds kMaxBlockingTime{2};
 
 struct QosDeleter {
   void operator()(dds_qos_t* qos) const { dds_delete_qos(qos); }

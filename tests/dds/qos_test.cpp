@@ -1,0 +1,294 @@
+// Every ravon writer against the two readers a ROS 2 node makes, each on a participant of its own on
+// loopback: the default QoS (reliable, volatile, keep-last 10) and rclcpp::SensorDataQoS() (best-effort,
+// volatile, keep-last 5). Both must match and receive; and a reliable reader that stops taking samples must
+// not hold the writer up.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <numeric>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "drivers/dds/odometry_publisher.hpp"
+#include "drivers/dds/ros_time.hpp"
+#include "drivers/dds/vo_publisher.hpp"
+#include "loopback.hpp"
+
+namespace ravon::drivers::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using dds_testing::private_topic;
+
+enum class Ros2Reader { kDefault, kSensorData, kKeepAllFull };
+
+std::string name_of(Ros2Reader kind) {
+  switch (kind) {
+    case Ros2Reader::kDefault:
+      return "Ros2Default";
+    case Ros2Reader::kSensorData:
+      return "SensorData";
+    case Ros2Reader::kKeepAllFull:
+      return "KeepAllFull";
+  }
+  return "?";
+}
+
+QosPtr reader_qos(Ros2Reader kind) {
+  QosPtr qos(dds_create_qos());
+  dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+  switch (kind) {
+    case Ros2Reader::kDefault:
+      dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 10);
+      break;
+    case Ros2Reader::kSensorData:
+      dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 5);
+      break;
+    case Ros2Reader::kKeepAllFull:
+      // Not a ROS 2 default, but the worst a reliable reader can do: refuse samples once 10 are untaken.
+      dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+      dds_qset_resource_limits(qos.get(), 10, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+      break;
+  }
+  return qos;
+}
+
+// A reader as a ROS 2 node on another participant would create it.
+template <TopicMessage Message>
+class ForeignReader {
+ public:
+  ForeignReader(const Participant& participant, const std::string& ros_topic, Ros2Reader kind)
+      : topic_(Topic<Message>::create(participant, dds_topic_name(ros_topic).value()).value()) {
+    const QosPtr qos = reader_qos(kind);
+    reader_ = adopt(dds_create_reader(participant.get(), topic_.get(), qos.get(), nullptr), "reader").value();
+  }
+
+  // Takes every sample held, newest last.
+  template <typename OnSample>
+  std::size_t take(OnSample&& on_sample) {
+    std::size_t taken = 0;
+    for (;;) {
+      std::array<void*, 16> samples{};
+      std::array<dds_sample_info_t, 16> infos{};
+      const dds_return_t n = dds_take(reader_.get(), samples.data(), infos.data(), 16, 16);
+      if (n <= 0) return taken;
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        on_sample(*static_cast<const Message*>(samples[i]));
+        ++taken;
+      }
+      dds_return_loan(reader_.get(), samples.data(), n);
+    }
+  }
+
+  std::uint32_t incompatible_qos() const {
+    dds_requested_incompatible_qos_status_t status{};
+    dds_get_requested_incompatible_qos_status(reader_.get(), &status);
+    return status.total_count;
+  }
+  std::uint32_t matched_writers() const {
+    dds_subscription_matched_status_t status{};
+    dds_get_subscription_matched_status(reader_.get(), &status);
+    return status.current_count;
+  }
+
+ private:
+  Topic<Message> topic_;
+  Entity reader_;
+};
+
+// Publishes every 10 ms until the reader has a sample (5 s at most); the samples taken.
+template <TopicMessage Message, typename Publish, typename OnSample>
+std::size_t publish_until_received(ForeignReader<Message>& reader, Publish publish, OnSample on_sample) {
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  std::size_t taken = 0;
+  while (taken == 0 && std::chrono::steady_clock::now() < deadline) {
+    EXPECT_TRUE(publish());
+    std::this_thread::sleep_for(10ms);
+    taken += reader.take(on_sample);
+  }
+  return taken;
+}
+
+class Participants : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dds_testing::use_loopback_config();
+    writers.emplace(Participant::create().value());
+    readers.emplace(Participant::create().value());
+  }
+  std::optional<Participant> writers, readers;
+};
+
+TEST_F(Participants, EveryProfileIsReliableKeepLastWithABoundedBlockingTime) {
+  for (const QosProfile profile : {QosProfile::kStream, QosProfile::kStatus}) {
+    const QosPtr qos = make_qos(profile);
+    dds_reliability_kind_t reliability{};
+    dds_duration_t max_blocking = 0;
+    ASSERT_TRUE(dds_qget_reliability(qos.get(), &reliability, &max_blocking));
+    EXPECT_EQ(reliability, DDS_RELIABILITY_RELIABLE);
+    EXPECT_LE(max_blocking, DDS_MSECS(5)) << "a stalled reader may hold the writer up this long";
+    EXPECT_GT(max_blocking, 0);
+    dds_history_kind_t history{};
+    std::int32_t depth = 0;
+    ASSERT_TRUE(dds_qget_history(qos.get(), &history, &depth));
+    EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
+    EXPECT_GE(depth, 10);
+  }
+}
+
+class Ros2ReaderMatches : public Participants, public ::testing::WithParamInterface<Ros2Reader> {};
+
+TEST_P(Ros2ReaderMatches, TheWheelOdometry) {
+  const std::string topic = private_topic("/odom");
+  auto publisher = OdometryPublisher::create(*writers, {topic, {}}).value();
+  ForeignReader<OdometryMsg> reader(*readers, topic, GetParam());
+  hal::OdometrySample sample;
+  sample.stamps.system = hal::SystemTime{5'000'000'000};
+  sample.pose = {1.25, -0.5, 0.25};
+  const std::size_t taken = publish_until_received(
+      reader,
+      [&] {
+        sample.stamps.system->ns += 10'000'000;
+        return publisher.publish(sample).has_value();
+      },
+      [&](const OdometryMsg& got) {
+        EXPECT_EQ(got.pose.pose.position.x, 1.25);
+        EXPECT_STREQ(got.child_frame_id, "base_link");
+      });
+  EXPECT_GT(taken, 0u) << "nothing received";
+  EXPECT_EQ(reader.incompatible_qos(), 0u);
+  EXPECT_EQ(publisher.subscribers(), 1u);
+}
+
+TEST_P(Ros2ReaderMatches, TheVoPoseAndStatus) {
+  const VoPublisherConfig config{private_topic("/vo/odom"), private_topic("/vo/status"), {}};
+  auto publisher = VoPublisher::create(*writers, config).value();
+  ForeignReader<OdometryMsg> poses(*readers, config.pose_topic, GetParam());
+  ForeignReader<VoStatusMsg> statuses(*readers, config.status_topic, GetParam());
+  VoPose pose;
+  pose.stamp = hal::SystemTime{9'000'000'000};
+  pose.world_from_body.translation = {1, 2, 3};
+  EXPECT_GT(publish_until_received(
+                poses, [&] { return publisher.publish(pose).has_value(); },
+                [](const OdometryMsg& got) { EXPECT_EQ(got.pose.pose.position.z, 3); }),
+            0u)
+      << "no pose received";
+  EXPECT_GT(publish_until_received(
+                statuses,
+                [&] {
+                  return publisher.publish(VoStatus{pose.stamp, 100, 10, 80, VoHealth::kOk}).has_value();
+                },
+                [](const VoStatusMsg& got) { EXPECT_EQ(got.inliers, 80u); }),
+            0u)
+      << "no status received";
+  EXPECT_EQ(poses.incompatible_qos(), 0u);
+  EXPECT_EQ(statuses.incompatible_qos(), 0u);
+}
+
+TEST_P(Ros2ReaderMatches, TheTimeHealth) {
+  const std::string topic = private_topic("/time_health");
+  auto publisher = TimeHealthPublisher::create(*writers, topic).value();
+  ForeignReader<TimeHealthMsg> reader(*readers, topic, GetParam());
+  TimeHealth health;
+  health.stamp = hal::SystemTime{3'000'000'000};
+  health.clock = "dsp";
+  health.ready = true;
+  EXPECT_GT(publish_until_received(
+                reader, [&] { return publisher.publish(health).has_value(); },
+                [](const TimeHealthMsg& got) { EXPECT_TRUE(got.ready); }),
+            0u)
+      << "nothing received";
+  EXPECT_EQ(reader.incompatible_qos(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothKinds, Ros2ReaderMatches,
+                         ::testing::Values(Ros2Reader::kDefault, Ros2Reader::kSensorData),
+                         [](const auto& param_info) { return name_of(param_info.param); });
+
+// Writes `count` odometry samples as fast as it can, timing each write; `live` takes after every write.
+struct Writes {
+  std::vector<double> ms;  // sorted
+  std::size_t failed = 0;
+  std::size_t live_taken = 0;
+  std::int64_t live_last_ns = 0;
+  double total_ms() const { return std::accumulate(ms.begin(), ms.end(), 0.0); }
+  double max_ms() const { return ms.back(); }
+};
+
+Writes write_fast(OdometryPublisher& publisher, std::int64_t count, ForeignReader<OdometryMsg>& live) {
+  Writes writes;
+  const auto take_live = [&] {
+    writes.live_taken +=
+        live.take([&](const OdometryMsg& got) { writes.live_last_ns = from_ros_time(got.header.stamp).ns; });
+  };
+  hal::OdometrySample sample;
+  for (std::int64_t k = 1; k <= count; ++k) {
+    sample.stamps.system = hal::SystemTime{k * 1'000'000};
+    sample.pose.x = 0.001 * static_cast<double>(k);
+    const auto start = std::chrono::steady_clock::now();
+    if (!publisher.publish(sample)) ++writes.failed;
+    writes.ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    take_live();
+  }
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (writes.live_last_ns != count * 1'000'000 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(5ms);
+    take_live();
+  }
+  std::sort(writes.ms.begin(), writes.ms.end());
+  std::printf("%lld writes, %zu failed, p50 %.3f ms, p99 %.3f ms, max %.3f ms, total %.0f ms\n",
+              static_cast<long long>(count), writes.failed, writes.ms[writes.ms.size() / 2],
+              writes.ms[writes.ms.size() * 99 / 100], writes.max_ms(), writes.total_ms());
+  return writes;
+}
+
+// The margin over the bound is for a loaded 2-core machine's scheduling.
+constexpr double kHeldUpMs = 50;
+
+// A ROS 2 default reader that matched and then never takes: it keeps its 10 newest and acknowledges the rest,
+// so no write waits, and a SensorData reader beside it goes on receiving.
+TEST_F(Participants, AStalledRos2DefaultReaderNeverHoldsTheWriterUp) {
+  const std::string topic = private_topic("/odom_stalled");
+  auto publisher = OdometryPublisher::create(*writers, {topic, {}}).value();
+  ForeignReader<OdometryMsg> stalled(*readers, topic, Ros2Reader::kDefault);
+  ForeignReader<OdometryMsg> live(*readers, topic, Ros2Reader::kSensorData);
+  ASSERT_TRUE(publisher.wait_for_subscribers(2, 5s)) << "the reliable reader did not match";
+  constexpr std::int64_t kWrites = 2000;  // far more than either reader or the writer keeps
+  const Writes writes = write_fast(publisher, kWrites, live);
+  EXPECT_EQ(writes.failed, 0u);
+  EXPECT_LT(writes.max_ms(), kHeldUpMs) << "a write was held up";
+  EXPECT_LT(writes.total_ms(), 0.5 * kWrites) << "the writes were held up";
+  EXPECT_EQ(stalled.matched_writers(), 1u);
+  std::int64_t newest = 0;
+  EXPECT_EQ(stalled.take([&](const OdometryMsg& got) { newest = from_ros_time(got.header.stamp).ns; }), 10u)
+      << "it holds its history's depth";
+  EXPECT_EQ(newest, kWrites * 1'000'000) << "and the newest samples";
+  EXPECT_GT(writes.live_taken, 0u);
+  EXPECT_EQ(writes.live_last_ns, kWrites * 1'000'000) << "the live reader did not get the last sample";
+}
+
+// The worst a reliable reader can do, a full keep-all history: each write gives up after the blocking
+// bound and reports it (Cyclone's local delivery retries every 10 ms, so in process the bound is 10 ms).
+TEST_F(Participants, AStalledKeepAllReaderHoldsEachWriteOnlyForTheBlockingBound) {
+  const std::string topic = private_topic("/odom_full");
+  auto publisher = OdometryPublisher::create(*writers, {topic, {}}).value();
+  ForeignReader<OdometryMsg> stalled(*readers, topic, Ros2Reader::kKeepAllFull);
+  ForeignReader<OdometryMsg> live(*readers, topic, Ros2Reader::kSensorData);
+  ASSERT_TRUE(publisher.wait_for_subscribers(2, 5s)) << "the reliable reader did not match";
+  constexpr std::int64_t kWrites = 100;
+  const Writes writes = write_fast(publisher, kWrites, live);
+  EXPECT_LT(writes.max_ms(), kHeldUpMs) << "a write was held up beyond the bound";
+  EXPECT_GT(writes.failed, 0u) << "the writes that could not be delivered say so";
+  EXPECT_EQ(stalled.take([](const OdometryMsg&) {}), 10u) << "its resource limit";
+}
+
+}  // namespace
+}  // namespace ravon::drivers::dds
