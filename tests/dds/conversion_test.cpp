@@ -97,13 +97,13 @@ TEST(OdometryConversion, RoundTripsAPlanarSample) {
   const hal::OdometrySample sample = planar_sample();
   const FrameIds frames;
   OdometryMsg message{};
-  to_ros_odometry(sample, PlanarTwist{1.5, 0.1, -0.2}, frames, message);
+  to_ros_odometry(sample, PlanarTwist{1.5, 0.1, -0.2, std::nullopt}, frames, message);
   EXPECT_STREQ(message.header.frame_id, "odom");
   EXPECT_STREQ(message.child_frame_id, "base_link");
   EXPECT_EQ(message.pose.pose.position.z, 0);
   EXPECT_EQ(message.twist.twist.linear.x, 1.5);
   EXPECT_EQ(message.twist.twist.angular.z, -0.2);
-  EXPECT_EQ(message.twist.covariance[0], -1);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(message.twist.covariance[k * 6 + k], kUnobservedVariance);
 
   const auto back = from_ros_odometry(message, hal::HostTime{42});
   ASSERT_TRUE(back) << back.error().message;
@@ -170,6 +170,51 @@ TEST(FiniteDifferenceTwist, IsTheVelocityInTheFrameOfTheSampleBefore) {
   // No time between them: no velocity rather than infinity.
   after.stamps.system = before.stamps.system;
   EXPECT_EQ(finite_difference_twist(before, after).forward_mps, 0);
+}
+
+// Facing +y, 1 m forward in 0.5 s. The kinematics grew the covariance by the step's (forward 1e-4,
+// left 4e-4, yaw 1e-5; drivers/can's WheelOdometry) on top of carrying the one before over the metre.
+TEST(FiniteDifferenceTwist, ItsCovarianceIsTheStepsOverTheIntervalSquared) {
+  hal::OdometrySample before;
+  before.stamps.system = hal::SystemTime{0};
+  before.pose = {1, 1, M_PI / 2};
+  before.covariance = {0.01, 0, 0, 0, 0.02, 0, 0, 0, 0.001};
+  hal::OdometrySample after = before;
+  after.stamps.system = hal::SystemTime{500'000'000};
+  after.pose = {1, 2, M_PI / 2};
+  // F before F^T with F's yaw column (-1, 0, 1), plus the step rotated into odom (forward along +y).
+  after.covariance = {0.011 + 4e-4, 0, -0.001, 0, 0.02 + 1e-4, 0, -0.001, 0, 0.001 + 1e-5};
+  const PlanarTwist twist = finite_difference_twist(before, after);
+  ASSERT_TRUE(twist.covariance);
+  const std::array<double, 9> expected{1e-4 / 0.25, 0, 0, 0, 4e-4 / 0.25, 0, 0, 0, 1e-5 / 0.25};
+  for (std::size_t i = 0; i < 9; ++i) EXPECT_NEAR((*twist.covariance)[i], expected[i], 1e-12) << i;
+
+  OdometryMsg message{};
+  const FrameIds frames;
+  to_ros_odometry(after, twist, frames, message);
+  EXPECT_NEAR(message.twist.covariance[0], 4e-4, 1e-12) << "forward";
+  EXPECT_NEAR(message.twist.covariance[7], 1.6e-3, 1e-12) << "left";
+  EXPECT_NEAR(message.twist.covariance[35], 4e-5, 1e-12) << "yaw rate";
+  for (const std::size_t k : {2, 3, 4}) EXPECT_EQ(message.twist.covariance[k * 6 + k], kUnobservedVariance);
+}
+
+TEST(FiniteDifferenceTwist, ItsCovarianceIsFlooredWhereThePoseCovarianceDidNotGrow) {
+  hal::OdometrySample before;
+  before.stamps.system = hal::SystemTime{0};
+  before.covariance = {0.01, 0.002, 0, 0.002, 0.01, 0, 0, 0, 0.001};
+  hal::OdometrySample after = before;
+  after.stamps.system = hal::SystemTime{10'000'000};
+  after.covariance = {0.005, 0.009, 0, 0.009, 0.02, 0, 0, 0, 0.001};  // shrank (a restart), and a standstill
+  const PlanarTwist twist = finite_difference_twist(before, after);
+  ASSERT_TRUE(twist.covariance);
+  const auto& c = *twist.covariance;
+  EXPECT_EQ(c[0], kMinTwistVariance);
+  EXPECT_NEAR(c[4], 0.01 / 1e-4, 1e-9);
+  EXPECT_EQ(c[8], kMinTwistVariance);
+  EXPECT_EQ(c[1], c[3]);
+  EXPECT_LE(std::abs(c[1]), std::sqrt(c[0] * c[4])) << "a correlation beyond 1";
+  after.stamps.system = before.stamps.system;
+  EXPECT_FALSE(finite_difference_twist(before, after).covariance) << "no interval, no covariance";
 }
 
 TEST(VoPoseConversion, RoundTripsAFullPoseThroughBothMessages) {

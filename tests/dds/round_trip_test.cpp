@@ -1,10 +1,12 @@
 // Every message type through a real Cyclone DDS participant on loopback, writer and reader in-process.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "drivers/dds/odometry_publisher.hpp"
 #include "drivers/dds/odometry_subscriber.hpp"
@@ -81,7 +83,7 @@ TEST_F(RoundTrip, Odometry) {
   sample.covariance = {0.1, 0.01, 0.02, 0.01, 0.2, 0.03, 0.02, 0.03, 0.3};
   const FrameIds frames{"odom", "base_link"};
   OdometryMsg sent{};
-  to_ros_odometry(sample, PlanarTwist{0.7, -0.1, 0.05}, frames, sent);
+  to_ros_odometry(sample, PlanarTwist{0.7, -0.1, 0.05, std::nullopt}, frames, sent);
   ASSERT_TRUE(writer.write(sent));
 
   receive_one(reader, [&](const OdometryMsg& got) {
@@ -270,6 +272,30 @@ TEST_F(RoundTrip, SubscriberDeliversInOrderAndFlagsSilenceAndANewWriter) {
   EXPECT_EQ(collected.samples().back().sample.distance_m, 0) << "the distance restarts with the new stream";
   EXPECT_TRUE(collected.errors().empty());
   EXPECT_EQ((*subscriber)->statistics().received, 51u);
+}
+
+// line_sample's covariance grows by (1e-4, ~1e-5, 1e-5) every 10 ms.
+TEST_F(RoundTrip, OdometryPublisherFillsTheTwistCovariance) {
+  const auto t = topic<OdometryMsg>("/odom_twist");
+  auto reader = Reader<OdometryMsg>::create(*participant, t, QosProfile::kStream).value();
+  auto publisher = OdometryPublisher::create(*participant, {private_topic("/odom_twist"), {}}).value();
+  ASSERT_TRUE(publisher.wait_for_subscribers(1, 5s));
+  for (std::uint32_t k = 1; k <= 2; ++k) ASSERT_TRUE(publisher.publish(line_sample(k)));
+  std::vector<std::array<double, 36>> received;
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (received.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(reader.take([&](const OdometryMsg& got, const dds_sample_info_t&) {
+      std::array<double, 36> c{};
+      std::copy(std::begin(got.twist.covariance), std::end(got.twist.covariance), c.begin());
+      received.push_back(c);
+    }));
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_EQ(received.size(), 2u);
+  EXPECT_EQ(received[0][0], kUnobservedVariance) << "no velocity is known from the first sample";
+  EXPECT_NEAR(received[1][0], 1.0, 1e-9) << "forward: 1e-4 m^2 over (10 ms)^2";
+  EXPECT_NEAR(received[1][35], 0.1, 1e-9) << "yaw rate";
+  EXPECT_EQ(received[1][14], kUnobservedVariance);
 }
 
 TEST_F(RoundTrip, SubscriberRefusesAnInvalidMessageAndSaysWhy) {

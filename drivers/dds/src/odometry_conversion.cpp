@@ -62,8 +62,13 @@ void to_ros_odometry(const hal::OdometrySample& sample, const PlanarTwist& twist
 
   out.twist.twist.linear = {twist.forward_mps, twist.left_mps, 0};
   out.twist.twist.angular = {0, 0, twist.yaw_rate_rps};
-  for (double& c : out.twist.covariance) c = 0;
-  out.twist.covariance[0] = -1;
+  std::array<double, 36> twist_covariance{};
+  if (twist.covariance) {
+    twist_covariance = ros_covariance_from_planar(*twist.covariance);
+  } else {
+    for (std::size_t k = 0; k < 6; ++k) twist_covariance[k * 6 + k] = kUnobservedVariance;
+  }
+  for (std::size_t i = 0; i < twist_covariance.size(); ++i) out.twist.covariance[i] = twist_covariance[i];
 }
 
 hal::Result<hal::OdometrySample> from_ros_odometry(const OdometryMsg& message, hal::HostTime received) {

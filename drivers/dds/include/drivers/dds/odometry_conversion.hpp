@@ -9,12 +9,15 @@
 // - Covariance: ROS 2 orders the 6x6 as (x, y, z, rot x, rot y, rot z), row-major; (x, y, yaw) fills rows
 //   and columns 0, 1 and 5. z, roll and pitch are not measured: their variance is kUnobservedVariance and
 //   their correlations 0.
-// - Twist: in the child frame, the finite difference to the sample before (OdometryPublisher); its
-//   covariance is not estimated, which twist.covariance[0] = -1 says (the sensor_msgs convention).
+// - Twist: in the child frame, the finite difference to the sample before (OdometryPublisher). Its
+//   covariance (forward, left, yaw rate) fills rows and columns 0, 1 and 5 like the pose's; linear z and
+//   the roll and pitch rates get kUnobservedVariance. A twist without one (the first sample) has
+//   kUnobservedVariance on the whole diagonal.
 // - Not carried (nav_msgs/Odometry has no field for them): the DSP's tick stamp, its sequence number,
 //   distance_m and the status flags. A received sample has device time 0, its own receive count as
 //   sequence, distance_m accumulated from the received poses, and status 0.
 #include <array>
+#include <optional>
 #include <string>
 
 #include "drivers/dds/message_types.hpp"
@@ -35,6 +38,8 @@ struct PlanarTwist {
   double forward_mps = 0;
   double left_mps = 0;
   double yaw_rate_rps = 0;
+  // Of (forward, left, yaw rate), row-major; absent: not known.
+  std::optional<std::array<double, 9>> covariance;
 };
 
 std::array<double, 36> ros_covariance_from_planar(const std::array<double, 9>& xy_yaw);

@@ -39,7 +39,14 @@ class OdometryPublisher {
   OdometryMsg message_{};
 };
 
-// The velocity that carried the vehicle from `before` to `after`, in the frame of `before`.
+// Below this a twist variance ((m/s)^2, (rad/s)^2) would claim more than wheel odometry knows, and an
+// exactly zero one breaks a filter.
+inline constexpr double kMinTwistVariance = 1e-6;
+
+// The velocity that carried the vehicle from `before` to `after`, in the frame of `before`, with its
+// covariance: that of the motion between them (what the pose covariance grew by beyond what the pose
+// before carried over) divided by the interval squared. No velocity and no covariance when the interval
+// is not positive.
 PlanarTwist finite_difference_twist(const hal::OdometrySample& before, const hal::OdometrySample& after);
 
 }  // namespace ravon::drivers::dds
