@@ -205,6 +205,9 @@ bool Outputs::finish(const RunSummary& summary) {
     std::printf("latency exposure -> pose: %s\n", pipeline::format(summary.exposure_to_pose).c_str());
   }
   std::printf("latency receive -> pose: %s\n", pipeline::format(summary.ingest_to_pose).c_str());
+  if (summary.out_of_order > 0) {
+    std::printf("frames dropped as stamped before the pose before them: %zu\n", summary.out_of_order);
+  }
   if (summary.camera_timeouts > 0 || summary.source_errors > 0) {
     std::printf("camera timeouts %zu, source errors %zu\n", summary.camera_timeouts, summary.source_errors);
   }

@@ -1,5 +1,7 @@
 #include "pipeline_run.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -18,6 +20,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using pipeline::BoundedQueue;
 using pipeline::Overflow;
+
+// Stamps written closer than this would print alike in frames.csv (microseconds).
+constexpr std::int64_t kStampResolutionNs = 1'000;
 
 std::int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
@@ -87,6 +92,7 @@ class Run {
       pipeline::Stage vo("vo", [&](const std::stop_token&) { run_vo(std::move(*odometry)); });
       output();
     }
+    summary_.out_of_order = out_of_order_;
     for (const auto* q : {&raw_, &mapped_, &paired_}) {
       summary_.queues.push_back({q->name(), q->policy(), q->statistics()});
     }
@@ -147,24 +153,48 @@ class Run {
         options_.clock_step_threshold_ns,
         options_.step_signal != nullptr ? options_.step_signal : &own_step_signal_);
     std::optional<std::uint32_t> step_epoch;
+    std::optional<std::int64_t> last_t_ns;
+    std::uint32_t last_epoch = 0;
     pipeline::run_transform(raw_, mapped_, [&](Item& item) -> std::optional<Item> {
       if (live_) detector.check();
       if (!item.frame) {
+        // When a frame would have been exposed had it come now. A pair that comes late after all may be
+        // older than that, and is then dropped below.
         item.t_ns = timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
+        if (last_t_ns) item.t_ns = std::max(item.t_ns, *last_t_ns + kStampResolutionNs);
+        last_t_ns = item.t_ns;
         return std::move(item);
       }
-      item.t_ns = item.frame->t_ns;
-      if (source_.clock() == SourceClock::kDataset) return std::move(item);
-      hal::Stamps& stamps = item.frame->stereo.left.stamps;
-      if (auto mapped = mapper.stamp(stamps)) {
-        item.t_ns = mapped->system.ns;
-        if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
-        item.clock_step = step_epoch == mapped->epoch;
-        item.epoch = mapped->epoch;
-        item.frame->stereo.right.stamps.system = mapped->system;
+      map_frame_time(mapper, item, step_epoch);
+      // The system clock itself went back: the frames follow it, flagged clock_step, from their new epoch on.
+      const bool clock_stepped = item.clock_step && item.epoch != last_epoch;
+      last_epoch = item.epoch;
+      if (last_t_ns && !clock_stepped && item.t_ns < *last_t_ns + kStampResolutionNs) {
+        if (out_of_order_++ == 0) {
+          spdlog::warn(
+              "frame {} stamped {:.6f} s, not after the pose before it ({:.6f} s): dropped (further "
+              "ones only counted)",
+              item.frame->stereo.sequence, static_cast<double>(item.t_ns) * 1e-9,
+              static_cast<double>(*last_t_ns) * 1e-9);
+        }
+        return std::nullopt;
       }
+      last_t_ns = item.t_ns;
       return std::move(item);
     });
+  }
+
+  void map_frame_time(timesync::ClockMapper& mapper, Item& item, std::optional<std::uint32_t>& step_epoch) {
+    item.t_ns = item.frame->t_ns;
+    if (source_.clock() == SourceClock::kDataset) return;
+    hal::Stamps& stamps = item.frame->stereo.left.stamps;
+    if (auto mapped = mapper.stamp(stamps)) {
+      item.t_ns = mapped->system.ns;
+      if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
+      item.clock_step = step_epoch == mapped->epoch;
+      item.epoch = mapped->epoch;
+      item.frame->stereo.right.stamps.system = mapped->system;
+    }
   }
 
   // Holds each frame until the odometry has reached its time (or the wait ran out). The prior itself is
@@ -318,6 +348,7 @@ class Run {
   RunSummary
       summary_;  // counters: the driver's two before it closes its queue, the rest on the output thread
   std::optional<hal::Error> source_error_;  // driver thread, read after the driver's queue closed
+  std::size_t out_of_order_ = 0;            // time thread, read after it ended
   pipeline::LatencyStats exposure_to_pose_, ingest_to_pose_;
 };
 

@@ -105,6 +105,10 @@ struct RunSummary {
   std::size_t clock_steps = 0;
   std::size_t camera_timeouts = 0;
   std::size_t source_errors = 0;
+  // Frames stamped no later than the pose before them (after a camera-lost placeholder, or a camera clock
+  // mapping that went back): dropped, so that the poses' stamps strictly increase. Only a system clock
+  // step back is followed (flagged clock_step).
+  std::size_t out_of_order = 0;
   std::vector<QueueReport> queues;
   pipeline::LatencySummary exposure_to_pose, ingest_to_pose;
   bool stopped = false;             // a stop request (SIGINT/SIGTERM) ended the run

@@ -5,10 +5,17 @@
 //  (c) the system clock steps by +-1 s: the camera clock mapper re-anchors, the frame across the step gets
 //      no odometry delta, and the pose does not jump.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <tuple>
 #include <vector>
 
+#include "outputs.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "pipeline_run.hpp"
 #include "ravon_vo_scripted_rig.hpp"
@@ -22,8 +29,15 @@ constexpr std::int64_t kSecond = 1'000'000'000;
 
 class Collect final : public PoseSink {
  public:
-  void on_pose(const PoseRecord& record) override { records.push_back(record); }
+  explicit Collect(PoseSink* also) : also_(also) {}
+  void on_pose(const PoseRecord& record) override {
+    records.push_back(record);
+    if (also_ != nullptr) also_->on_pose(record);
+  }
   std::vector<PoseRecord> records;
+
+ private:
+  PoseSink* also_;
 };
 
 struct LiveRun {
@@ -38,7 +52,8 @@ struct LiveRun {
   }
 };
 
-LiveRun run_live(const testing::Faults& faults) {
+// `also` gets every pose too.
+LiveRun run_live(const testing::Faults& faults, PoseSink* also = nullptr) {
   pipeline::clear_stop_request();
   mocks::sim::SimConfig config;
   config.rig.width = 320;
@@ -65,7 +80,7 @@ LiveRun run_live(const testing::Faults& faults) {
   options.camera_clock.transport_latency_ns = testing::ScriptedCamera::kLatencyNs;
   options.step_signal = &step_signal;
   options.receive_timeout = 200ms;
-  Collect sink;
+  Collect sink(also);
   auto summary = run_pipeline(*source, &priors, feed->get(), options, sink);
   (*feed)->stop();
   EXPECT_TRUE(summary) << summary.error().message;
@@ -191,6 +206,66 @@ TEST(RavonVoFaults, AShortCameraGapIsTrackedAcrossByTheVoAlone) {
   EXPECT_LT((moved - truly).norm(), 0.05 * truly.norm() + 0.02)
       << "moved " << moved.transpose() << ", truly " << truly.transpose();
   expect_follows_truth(run, 0.05);
+}
+
+// Column `index` of each line after the first `skip`, as a number.
+std::vector<long double> column(const std::filesystem::path& file, char separator, std::size_t index,
+                                int skip) {
+  std::ifstream in(file);
+  std::vector<long double> values;
+  std::string line;
+  for (int i = 0; std::getline(in, line); ++i) {
+    if (i < skip || line.empty() || line[0] == '#') continue;
+    std::stringstream fields(line);
+    std::string field;
+    for (std::size_t k = 0; k <= index; ++k) std::getline(fields, field, separator);
+    values.push_back(std::stold(field));
+  }
+  return values;
+}
+
+// A link that stalls for 500 ms and then delivers the pairs of the stall at once: meanwhile the driver has
+// sent camera-lost placeholders, stamped at their receive timeouts, later than the first late pairs'
+// exposures. Those pairs are dropped and counted; every stamp written goes forward (issue 21: trajectory.tum
+// and wheels.tum went back 4.3 ms after a placeholder).
+TEST(RavonVoFaults, PairsOlderThanACameraLostPoseAreDroppedAndCountedNeverWrittenOutOfOrder) {
+  testing::Faults faults;
+  faults.camera_stall_from_ns = 2 * kSecond + 50'000'000;
+  faults.camera_stall_to_ns = 2 * kSecond + 550'000'000;
+  faults.end_ns = 4 * kSecond;
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("ravon_vo_stall_" + std::to_string(getpid()));
+  OutputOptions output_options;
+  output_options.folder = folder;
+  output_options.odometry = true;
+  auto outputs = Outputs::open(output_options, Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(outputs) << outputs.error().message;
+  const LiveRun run = run_live(faults, outputs->get());
+  ASSERT_TRUE((*outputs)->finish(run.summary));
+
+  std::size_t lost = 0;
+  for (std::size_t i = 0; i < run.records.size(); ++i) {
+    if (run.records[i].camera_lost) ++lost;
+    if (i > 0) {
+      EXPECT_GT(run.records[i].t_ns, run.records[i - 1].t_ns) << "pose " << i << " went back";
+    }
+  }
+  ASSERT_GE(lost, 1u) << "the stall is to outlast a receive timeout";
+  EXPECT_GE(run.summary.out_of_order, 1u) << "the pairs exposed before the placeholder";
+  std::uint64_t queue_drops = 0;
+  for (const QueueReport& q : run.summary.queues) queue_drops += q.statistics.dropped;
+  EXPECT_EQ(run.records.size() + run.summary.out_of_order + queue_drops, run.true_ns.size() + lost)
+      << "every delivered pair is a pose or counted";
+  for (const auto& [file, separator, index, skip] :
+       {std::tuple{"trajectory.tum", ' ', 0u, 0}, std::tuple{"wheels.tum", ' ', 0u, 0},
+        std::tuple{"frames.csv", ',', 1u, 1}}) {
+    const std::vector<long double> stamps = column(folder / file, separator, index, skip);
+    ASSERT_GT(stamps.size(), 20u) << file;
+    for (std::size_t i = 1; i < stamps.size(); ++i) {
+      EXPECT_GT(stamps[i], stamps[i - 1]) << file << " line " << i << " went back";
+    }
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(RavonVoFaults, OdometrySilentForTwoSecondsTheFramesGoVisionOnlyFlagged) {

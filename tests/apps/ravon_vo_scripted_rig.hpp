@@ -3,6 +3,8 @@
 // hal::StereoCamera and its encoder DSP's odometry from a scripted OdometrySource, both paced in real time
 // and stamped on this host's system clock, with faults on purpose:
 //  - a camera gap (receive() times out for a span of the drive, as when both cameras vanish);
+//  - a camera stall (the pairs of a span arrive together at its end, as a link that buffered them delivers
+//    them late, each with its own device stamp);
 //  - an odometry silence (the samples of a span never arrive);
 //  - a system-clock step (from a moment on, every host and system stamp is off by a fixed amount, and the
 //    ClockStepSignal is raised as SystemClockStepDetector would raise it).
@@ -25,6 +27,7 @@ namespace ravon::apps::testing {
 
 struct Faults {
   std::int64_t camera_gap_from_ns = -1, camera_gap_to_ns = -1;      // true times
+  std::int64_t camera_stall_from_ns = -1, camera_stall_to_ns = -1;  // true times
   std::int64_t odometry_gap_from_ns = -1, odometry_gap_to_ns = -1;  // true times
   std::int64_t clock_step_at_ns = -1;                               // true time
   std::int64_t clock_step_ns = 0;
@@ -85,14 +88,16 @@ class ScriptedCamera final : public hal::StereoCamera {
     const auto limit = std::chrono::steady_clock::now() + timeout;
     while (next_ < frames_.size()) {
       const std::int64_t t = frames_[next_].true_ns;
-      if (!timeline_.wait_until(t + kLatencyNs, limit)) {
+      const bool stalled = t >= f.camera_stall_from_ns && t < f.camera_stall_to_ns;
+      const std::int64_t arrival = (stalled ? f.camera_stall_to_ns : t) + kLatencyNs;
+      if (!timeline_.wait_until(arrival, limit)) {
         return hal::make_error(hal::ErrorCode::kTimeout, "scripted camera: no pair yet");
       }
       const Entry& entry = frames_[next_++];
       if (t >= f.camera_gap_from_ns && t < f.camera_gap_to_ns) continue;  // both cameras gone
       hal::StereoFrame pair = entry.stereo;
       for (hal::CameraFrame* side : {&pair.left, &pair.right}) {
-        side->stamps.host_arrival.ns = timeline_.system_ns(t) + kLatencyNs;
+        side->stamps.host_arrival.ns = timeline_.system_ns(arrival - kLatencyNs) + kLatencyNs;
         side->stamps.system.reset();
       }
       pair.sequence = sequence_++;
