@@ -24,16 +24,22 @@ class DatasetSource : public FrameSource {
     if (next_ >= dataset_.pairs.size()) return hal::make_error(hal::ErrorCode::kEndOfStream, "no more pairs");
     const auto& pair = dataset_.pairs[next_++];
     const int w = dataset_.calibration.left.width, h = dataset_.calibration.left.height;
-    auto left = left_reader_.read(pair.left_file, w, h);
-    if (!left) return tl::unexpected(left.error());
-    auto right = right_reader_.read(pair.right_file, w, h);
-    if (!right) return tl::unexpected(right.error());
     SourceFrame frame;
-    frame.stereo.left = {*left, pair.left_stamps, pair.left_frame_id};
-    frame.stereo.right = {*right, pair.right_stamps, pair.right_frame_id};
     frame.stereo.sequence = pair.sequence;
     frame.t_ns = pair.left_stamps.device.ticks > 0 ? static_cast<std::int64_t>(pair.left_stamps.device.ticks)
                                                    : pair.left_stamps.host_arrival.ns;
+    auto left = left_reader_.read(pair.left_file, w, h);
+    if (!left) {
+      frame.unreadable = left.error().message;
+      return frame;
+    }
+    auto right = right_reader_.read(pair.right_file, w, h);
+    if (!right) {
+      frame.unreadable = right.error().message;
+      return frame;
+    }
+    frame.stereo.left = {*left, pair.left_stamps, pair.left_frame_id};
+    frame.stereo.right = {*right, pair.right_stamps, pair.right_frame_id};
     frame.truth = truth_at(frame.t_ns);
     return frame;
   }

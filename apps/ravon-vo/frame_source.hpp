@@ -33,6 +33,9 @@ struct SourceFrame {
   hal::StereoFrame stereo;
   std::int64_t t_ns = 0;
   std::optional<Eigen::Isometry3d> truth;
+  // A dataset's or recording's pair whose images could not be read: which file and why. Such a frame has
+  // no images, only its stamp, and goes on as a lost frame.
+  std::optional<std::string> unreadable;
 };
 
 class FrameSource {

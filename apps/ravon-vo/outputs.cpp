@@ -205,6 +205,9 @@ bool Outputs::finish(const RunSummary& summary) {
     std::printf("latency exposure -> pose: %s\n", pipeline::format(summary.exposure_to_pose).c_str());
   }
   std::printf("latency receive -> pose: %s\n", pipeline::format(summary.ingest_to_pose).c_str());
+  if (summary.unreadable_images > 0) {
+    std::printf("unreadable images: %zu (bridged as lost frames)\n", summary.unreadable_images);
+  }
   if (summary.out_of_order > 0) {
     std::printf("frames dropped as stamped before the pose before them: %zu\n", summary.out_of_order);
   }

@@ -31,10 +31,11 @@ std::int64_t steady_ns() {
 // One frame (or camera-gap placeholder) on its way through the stages.
 struct Item {
   std::uint64_t index = 0;
-  std::optional<SourceFrame> frame;  // empty: the cameras sent nothing in the receive timeout
-  std::int64_t ingest_ns = 0;        // steady clock at the driver
-  std::int64_t t_ns = 0;             // after the time stage: the exposure on system time
-  bool clock_step = false;           // the camera clock's mapping epoch began with a system clock step
+  std::optional<SourceFrame> frame;       // empty: nothing came in the receive timeout, or unreadable images
+  std::optional<std::int64_t> lost_t_ns;  // a frame lost with its stamp (an unreadable dataset image)
+  std::int64_t ingest_ns = 0;             // steady clock at the driver
+  std::int64_t t_ns = 0;                  // after the time stage: the exposure on system time
+  bool clock_step = false;                // the camera clock's mapping epoch began with a system clock step
   std::uint32_t epoch = 0;
 };
 
@@ -136,6 +137,10 @@ class Run {
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
           continue;
         }
+      } else if (frame->unreadable) {
+        ++summary_.unreadable_images;
+        spdlog::warn("{}: a lost frame", *frame->unreadable);
+        item.lost_t_ns = frame->t_ns;
       } else {
         item.frame = std::move(*frame);
         streaming = true;
@@ -158,9 +163,10 @@ class Run {
     pipeline::run_transform(raw_, mapped_, [&](Item& item) -> std::optional<Item> {
       if (live_) detector.check();
       if (!item.frame) {
-        // When a frame would have been exposed had it come now. A pair that comes late after all may be
-        // older than that, and is then dropped below.
-        item.t_ns = timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
+        // A lost frame's own stamp (datasets), or when a frame would have been exposed had it come now
+        // (live). A pair that comes late after all may be older than that, and is then dropped below.
+        item.t_ns = item.lost_t_ns ? *item.lost_t_ns
+                                   : timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
         if (last_t_ns) item.t_ns = std::max(item.t_ns, *last_t_ns + kStampResolutionNs);
         last_t_ns = item.t_ns;
         return std::move(item);

@@ -2,7 +2,8 @@
 // ravon-vo's pipeline: one thread per stage, joined by bounded queues (apps/pipeline):
 //   driver -> time mapping -> pairing with odometry -> vo (rectification included) -> outputs.
 //  - driver: pulls the source. On a live source a receive that times out is a camera gap: the driver sends a
-//    placeholder so the pose goes on with the odometry alone, flagged camera_lost.
+//    placeholder so the pose goes on with the odometry alone, flagged camera_lost. A dataset's pair whose
+//    images cannot be read is such a placeholder too, with the pair's stamp.
 //  - time mapping: maps the left camera's device stamp onto system time (timesync::ClockMapper following the
 //    clock-step signal; SystemClockStepDetector raises it on live sources). Datasets keep their own stamps.
 //  - pairing: waits a bounded time for the odometry that covers the frame, and builds the motion prior
@@ -109,6 +110,7 @@ struct RunSummary {
   // mapping that went back): dropped, so that the poses' stamps strictly increase. Only a system clock
   // step back is followed (flagged clock_step).
   std::size_t out_of_order = 0;
+  std::size_t unreadable_images = 0;  // a dataset's or recording's pairs that could not be read: lost frames
   std::vector<QueueReport> queues;
   pipeline::LatencySummary exposure_to_pose, ingest_to_pose;
   bool stopped = false;             // a stop request (SIGINT/SIGTERM) ended the run
