@@ -83,7 +83,7 @@ TEST(RavonVoDdsOdometry, PriorsFromAnotherProcessGiveTheInProcessTrajectory) {
   const std::vector<std::string> remote_wheels = lines_of(out / "remote" / "wheels.tum");
   ASSERT_FALSE(local_poses.empty());
   ASSERT_EQ(remote_poses.size(), local_poses.size());
-  // DDS discovery takes a moment and the node's first samples are gone by then (best effort, volatile); the
+  // DDS discovery takes a moment and the node's first samples are gone by then (volatile durability); the
   // frames after that have their priors from the node.
   EXPECT_GE(remote_wheels.size(), local_poses.size() / 2) << "most frames must have a prior from DDS";
 

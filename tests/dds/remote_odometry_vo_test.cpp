@@ -36,8 +36,8 @@ using dds_testing::ChildProcess;
 constexpr double kPlaybackSpeed = 2;  // the node plays the ~15 s drive in ~8 s
 // The remote trajectory may differ from the local one only by what DDS changes: nav_msgs/Odometry has no
 // path length, so the subscriber sums the pose steps, and the delta's covariance (from the distance) differs
-// slightly, and samples that best-effort lost are interpolated across; a track near the gate's boundary may
-// then be classed otherwise. 1 cm over the ~20 m drive.
+// slightly, and samples lost on the way (a keep-last history that overflowed) are interpolated across; a
+// track near the gate's boundary may then be classed otherwise. 1 cm over the ~20 m drive.
 constexpr double kTrajectoryToleranceM = 0.01;
 
 mocks::sim::SimConfig world_config() {
@@ -188,7 +188,7 @@ TEST(RemoteOdometry, VoWithOdometryFromAnotherProcessEqualsTheInProcessRun) {
       static_cast<unsigned long long>(remote_stats.gaps));
   latency.print();
   EXPECT_GT(local_stats.samples, samples.size() * 9 / 10);
-  EXPECT_GT(remote_stats.samples, local_stats.samples * 9 / 10) << "best-effort samples lost on loopback";
+  EXPECT_GT(remote_stats.samples, local_stats.samples * 9 / 10) << "samples lost on loopback";
 
   auto make_run = [&]() {
     auto odometry = vo::StereoOdometry::create((*world)->calibration());
@@ -246,7 +246,7 @@ TEST(RemoteOdometry, VoWithOdometryFromAnotherProcessEqualsTheInProcessRun) {
       "%zu frames: remote vs in-process priors differ by at most %.3g m per frame, trajectories by at "
       "most %.3g m (end %.2f m from the start)\n",
       in_process->vehicle_poses.size(), max_prior_difference_m, max_difference_m, path_m);
-  // Equal but for the interpolation across the samples best-effort lost (a few mm on the curves).
+  // Equal but for the interpolation across the samples lost on the way (a few mm on the curves).
   EXPECT_LT(max_prior_difference_m, 0.02);
   EXPECT_LT(max_difference_m, kTrajectoryToleranceM);
   EXPECT_GT(path_m, 5.0) << "the VO did not move";
@@ -338,7 +338,7 @@ TEST(RemoteOdometry, AKilledAndRestartedNodeIsAFlaggedGapThatNoPriorCrosses) {
   EXPECT_GE(before, 45u);
   EXPECT_GE(across, 15u);
   EXPECT_GE(after, 35u);
-  // As in the lockstep test: equal but for the interpolation across samples best-effort lost, and the
+  // As in the lockstep test: equal but for the interpolation across samples lost on the way, and the
   // restarted node maps the DSP clock afresh (1 ms of mapping error moves a 10 Hz delta by ~1.3 mm).
   EXPECT_LT(max_difference_m, 0.02);
 }

@@ -9,11 +9,13 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "child_process.hpp"
 #include "drivers/dds/odometry_subscriber.hpp"
 #include "drivers/dds/status_conversion.hpp"
+#include "foreign_reader.hpp"
 #include "loopback.hpp"
 #include "odometry_collector.hpp"
 #include "timesync/odometry_history.hpp"
@@ -64,6 +66,38 @@ void expect_a_stream_on_the_circle(const std::vector<ReceivedOdometry>& received
       EXPECT_GE(s.covariance[8], before.covariance[8]) << "yaw variance shrank at " << i;
     }
   }
+}
+
+// The node's odometry reaches both readers a ROS 2 node makes (issue 21: a reliable one got
+// REQUESTED_INCOMPATIBLE_QOS from the best-effort writer and nothing else), with the twist's covariance.
+TEST(TwoProcesses, BothRos2ReadersReceiveTheNodesOdometry) {
+  dds_testing::use_loopback_config();
+  auto participant = Participant::create();
+  ASSERT_TRUE(participant) << participant.error().message;
+  const std::string topic = dds_testing::private_topic("/odom_ros2");
+  using dds_testing::ForeignReader;
+  using dds_testing::Ros2Reader;
+  ForeignReader<OdometryMsg> reliable(*participant, topic, Ros2Reader::kDefault);
+  ForeignReader<OdometryMsg> sensor(*participant, topic, Ros2Reader::kSensorData);
+  ChildProcess node(node_command(topic));
+  ASSERT_TRUE(node.running());
+  const double radius = kSpeed / kYawRate;
+  std::size_t from_reliable = 0, from_sensor = 0;
+  const auto check = [&](const OdometryMsg& got) {
+    EXPECT_NEAR(std::hypot(got.pose.pose.position.x, got.pose.pose.position.y - radius), radius, 1e-9);
+    EXPECT_GT(got.twist.covariance[0], 0) << "the twist's covariance is filled";
+    EXPECT_GT(got.twist.covariance[35], 0);
+  };
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while ((from_reliable < 50 || from_sensor < 50) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+    from_reliable += reliable.take(check);
+    from_sensor += sensor.take(check);
+  }
+  EXPECT_GE(from_reliable, 50u) << "the ROS 2 default reader";
+  EXPECT_GE(from_sensor, 50u) << "the SensorDataQoS reader";
+  EXPECT_EQ(reliable.incompatible_qos(), 0u);
+  EXPECT_EQ(sensor.incompatible_qos(), 0u);
 }
 
 TEST(TwoProcesses, OdometryFromAnotherProcessSurvivesARestartOfTheNode) {
