@@ -1,5 +1,7 @@
 #include "pipeline_run.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -19,6 +21,9 @@ using Clock = std::chrono::steady_clock;
 using pipeline::BoundedQueue;
 using pipeline::Overflow;
 
+// Stamps written closer than this would print alike in frames.csv (microseconds).
+constexpr std::int64_t kStampResolutionNs = 1'000;
+
 std::int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
 }
@@ -26,10 +31,11 @@ std::int64_t steady_ns() {
 // One frame (or camera-gap placeholder) on its way through the stages.
 struct Item {
   std::uint64_t index = 0;
-  std::optional<SourceFrame> frame;  // empty: the cameras sent nothing in the receive timeout
-  std::int64_t ingest_ns = 0;        // steady clock at the driver
-  std::int64_t t_ns = 0;             // after the time stage: the exposure on system time
-  bool clock_step = false;           // the camera clock's mapping epoch began with a system clock step
+  std::optional<SourceFrame> frame;       // empty: nothing came in the receive timeout, or unreadable images
+  std::optional<std::int64_t> lost_t_ns;  // a frame lost with its stamp (an unreadable dataset image)
+  std::int64_t ingest_ns = 0;             // steady clock at the driver
+  std::int64_t t_ns = 0;                  // after the time stage: the exposure on system time
+  bool clock_step = false;                // the camera clock's mapping epoch began with a system clock step
   std::uint32_t epoch = 0;
 };
 
@@ -88,6 +94,7 @@ class Run {
       pipeline::Stage vo("vo", [&](const std::stop_token&) { run_vo(std::move(*odometry)); });
       output();
     }
+    summary_.out_of_order = out_of_order_;
     for (const auto* q : {&raw_, &mapped_, &paired_}) {
       summary_.queues.push_back({q->name(), q->policy(), q->statistics()});
     }
@@ -131,6 +138,10 @@ class Run {
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
           continue;
         }
+      } else if (frame->unreadable) {
+        ++summary_.unreadable_images;
+        spdlog::warn("{}: a lost frame", *frame->unreadable);
+        item.lost_t_ns = frame->t_ns;
       } else {
         item.frame = std::move(*frame);
         streaming = true;
@@ -148,24 +159,49 @@ class Run {
         options_.clock_step_threshold_ns,
         options_.step_signal != nullptr ? options_.step_signal : &own_step_signal_);
     std::optional<std::uint32_t> step_epoch;
+    std::optional<std::int64_t> last_t_ns;
+    std::uint32_t last_epoch = 0;
     pipeline::run_transform(raw_, mapped_, [&](Item& item) -> std::optional<Item> {
       if (live_) detector.check();
       if (!item.frame) {
-        item.t_ns = timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
+        // A lost frame's own stamp (datasets), or when a frame would have been exposed had it come now
+        // (live). A pair that comes late after all may be older than that, and is then dropped below.
+        item.t_ns = item.lost_t_ns ? *item.lost_t_ns
+                                   : timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
+        if (last_t_ns) item.t_ns = std::max(item.t_ns, *last_t_ns + kStampResolutionNs);
+        last_t_ns = item.t_ns;
         return std::move(item);
       }
-      item.t_ns = item.frame->t_ns;
-      if (source_.clock() == SourceClock::kDataset) return std::move(item);
-      hal::Stamps& stamps = item.frame->stereo.left.stamps;
-      if (auto mapped = mapper.stamp(stamps)) {
-        item.t_ns = mapped->system.ns;
-        if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
-        item.clock_step = step_epoch == mapped->epoch;
-        item.epoch = mapped->epoch;
-        item.frame->stereo.right.stamps.system = mapped->system;
+      map_frame_time(mapper, item, step_epoch);
+      // The system clock itself went back: the frames follow it, flagged clock_step, from their new epoch on.
+      const bool clock_stepped = item.clock_step && item.epoch != last_epoch;
+      last_epoch = item.epoch;
+      if (last_t_ns && !clock_stepped && item.t_ns < *last_t_ns + kStampResolutionNs) {
+        if (out_of_order_++ == 0) {
+          spdlog::warn(
+              "frame {} stamped {:.6f} s, not after the pose before it ({:.6f} s): dropped (further "
+              "ones only counted)",
+              item.frame->stereo.sequence, static_cast<double>(item.t_ns) * 1e-9,
+              static_cast<double>(*last_t_ns) * 1e-9);
+        }
+        return std::nullopt;
       }
+      last_t_ns = item.t_ns;
       return std::move(item);
     });
+  }
+
+  void map_frame_time(timesync::ClockMapper& mapper, Item& item, std::optional<std::uint32_t>& step_epoch) {
+    item.t_ns = item.frame->t_ns;
+    if (source_.clock() == SourceClock::kDataset) return;
+    hal::Stamps& stamps = item.frame->stereo.left.stamps;
+    if (auto mapped = mapper.stamp(stamps)) {
+      item.t_ns = mapped->system.ns;
+      if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
+      item.clock_step = step_epoch == mapped->epoch;
+      item.epoch = mapped->epoch;
+      item.frame->stereo.right.stamps.system = mapped->system;
+    }
   }
 
   // Holds each frame until the odometry has reached its time (or the wait ran out). The prior itself is
@@ -321,6 +357,7 @@ class Run {
   RunSummary
       summary_;  // counters: the driver's two before it closes its queue, the rest on the output thread
   std::optional<hal::Error> source_error_;  // driver thread, read after the driver's queue closed
+  std::size_t out_of_order_ = 0;            // time thread, read after it ended
   pipeline::LatencyStats exposure_to_pose_, ingest_to_pose_;
 };
 
