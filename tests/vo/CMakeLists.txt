@@ -15,6 +15,7 @@ ravon_add_test(vo_tests
     stereo_matcher_test.cpp
     stereo_odometry_test.cpp
     temporal_tracker_test.cpp
+    window_estimator_test.cpp
     window_factors_test.cpp
   LINKS vo_test_synthetic ravon::vo)
 

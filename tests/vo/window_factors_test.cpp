@@ -22,7 +22,7 @@ template <int kResiduals>
 Eigen::MatrixXd numeric_jacobian(const ceres::CostFunction& cost, std::vector<std::vector<double>> blocks,
                                  std::size_t block) {
   const PoseManifold manifold;
-  const int tangent = blocks[block].size() == 7 ? 6 : 1;
+  const int tangent = blocks[block].size() == 7 ? 6 : static_cast<int>(blocks[block].size());
   Eigen::MatrixXd j(kResiduals, tangent);
   for (int c = 0; c < tangent; ++c) {
     double r[2][kResiduals];
@@ -34,7 +34,7 @@ Eigen::MatrixXd numeric_jacobian(const ceres::CostFunction& cost, std::vector<st
         delta[c] = h;
         manifold.Plus(blocks[block].data(), delta, moved[block].data());
       } else {
-        moved[block][0] += h;
+        moved[block][static_cast<std::size_t>(c)] += h;
       }
       std::vector<const double*> parameters;
       for (const auto& b : moved) parameters.push_back(b.data());
@@ -89,12 +89,12 @@ class WindowFactorTest : public ::testing::Test {
 
 TEST_F(WindowFactorTest, StereoReprojectionIsZeroAtTheTruthAndItsJacobiansMatchNumericOnes) {
   const Eigen::Vector3d in_anchor = anchor_.inverse() * world_point_;
-  const Eigen::Vector2d bearing = in_anchor.head<2>() / in_anchor.z();
-  const StereoObservation seen =
-      geometry_.project(frame_.inverse() * world_point_, 0.2 + geometry_.disparity_shift);
+  const std::vector<double> landmark = {in_anchor.x() / in_anchor.z(), in_anchor.y() / in_anchor.z(),
+                                        1.0 / in_anchor.z()};
+  const StereoObservation seen = geometry_.project(frame_.inverse() * world_point_, 0.2);
   StereoReprojectionFactor factor;
-  factor.set(camera_, bearing, seen);
-  const std::vector<std::vector<double>> truth = {as_block(anchor_), as_block(frame_), {1.0 / in_anchor.z()}};
+  factor.set(camera_, seen);
+  const std::vector<std::vector<double>> truth = {as_block(anchor_), as_block(frame_), landmark};
   double residuals[3];
   std::vector<const double*> parameters = {truth[0].data(), truth[1].data(), truth[2].data()};
   ASSERT_TRUE(factor.Evaluate(parameters.data(), residuals, nullptr));
@@ -102,31 +102,34 @@ TEST_F(WindowFactorTest, StereoReprojectionIsZeroAtTheTruthAndItsJacobiansMatchN
   // Away from the truth too, where the Jacobians are not those of a zero residual.
   const std::vector<std::vector<double>> off = {as_block(pose_at(4, -1, {0.5, -0.2, 1.4})),
                                                 as_block(pose_at(-6, 2, {0.8, 0.1, 2.9})),
-                                                {1.1 / in_anchor.z()}};
+                                                {landmark[0] + 0.01, landmark[1] - 0.02, 1.1 * landmark[2]}};
   expect_jacobians_match<3>(factor, off);
 }
 
 TEST_F(WindowFactorTest, AStereoReprojectionBehindTheCameraIsRefused) {
   StereoReprojectionFactor factor;
-  factor.set(camera_, {0.0, 0.0}, {320, 120, 310});
+  factor.set(camera_, {320, 120, 310});
   const std::vector<double> a = as_block(Eigen::Isometry3d::Identity());
   const std::vector<double> behind = as_block(pose_at(180, 0, {0, 0, 0}));
-  const double depth = 0.1;
-  const double* parameters[3] = {a.data(), behind.data(), &depth};
+  const double landmark[3] = {0, 0, 0.1};
+  const double* parameters[3] = {a.data(), behind.data(), landmark};
   double residuals[3];
   EXPECT_FALSE(factor.Evaluate(parameters, residuals, nullptr));
 }
 
-TEST_F(WindowFactorTest, AnchorDisparityIsZeroAtTheObservedDepthAndItsJacobianMatches) {
-  const StereoObservation seen = geometry_.project({1.0, 0.5, 12.0}, 0.2 + geometry_.disparity_shift);
-  AnchorDisparityFactor factor;
+TEST_F(WindowFactorTest, AnchorReprojectionIsZeroAtTheObservedLandmarkAndItsJacobianMatches) {
+  const StereoObservation seen = geometry_.project({1.0, 0.5, 12.0}, 0.2);
+  const Eigen::Vector3d landmark = anchored_landmark(camera_, seen);
+  EXPECT_NEAR(landmark.x(), 1.0 / 12.0, 1e-12);
+  EXPECT_NEAR(landmark.y(), 0.5 / 12.0, 1e-12);
+  EXPECT_NEAR(landmark.z(), 1.0 / 12.0, 1e-12);
+  AnchorReprojectionFactor factor;
   factor.set(camera_, seen);
-  const double truth = 1.0 / 12.0;
-  const double* parameters[1] = {&truth};
-  double residual = 1;
-  ASSERT_TRUE(factor.Evaluate(parameters, &residual, nullptr));
-  EXPECT_NEAR(residual, 0.0, 1e-9);
-  expect_jacobians_match<1>(factor, {{1.0 / 9.0}});
+  const double* parameters[1] = {landmark.data()};
+  double residuals[3];
+  ASSERT_TRUE(factor.Evaluate(parameters, residuals, nullptr));
+  for (double r : residuals) EXPECT_NEAR(r, 0.0, 1e-9);
+  expect_jacobians_match<3>(factor, {{0.1, -0.05, 1.0 / 9.0}});
 }
 
 TEST_F(WindowFactorTest, WheelOdometryIsZeroForTheMeasuredMotionAndItsJacobiansMatch) {

@@ -106,18 +106,16 @@ void SlidingWindow::begin_frame(const Eigen::Isometry3d& pose, const MotionPrior
 
 void SlidingWindow::observe(std::uint32_t landmark, const StereoObservation& at_keyframe,
                             const StereoObservation& now) {
-  auto it = landmarks_.find(landmark);
-  if (it == landmarks_.end()) {
-    const double disparity = at_keyframe.u_left - at_keyframe.u_right + geometry_.disparity_shift;
-    if (!(disparity > 0) || count_ < 2) return;
+  if (count_ < 2) return;
+  if (!landmarks_.contains(landmark)) {
+    const WindowCamera camera = WindowCamera::from(geometry_, 0, params_.pixel_sigma_px);
+    const Eigen::Vector3d point = anchored_landmark(camera, at_keyframe);
+    if (!(point.z() > 0)) return;
     Landmark l;
-    const Frame& keyframe = frames_[static_cast<std::size_t>(count_ - 2)];
-    l.anchor = keyframe.id;
-    l.bearing = {(at_keyframe.u_left - geometry_.cx) / geometry_.fx,
-                 (at_keyframe.v - geometry_.cy) / geometry_.fy};
+    l.anchor = frames_[static_cast<std::size_t>(count_ - 2)].id;
+    l.point = {point.x(), point.y(), point.z()};
     l.anchor_seen = at_keyframe;
-    l.inverse_depth = disparity / geometry_.focal_baseline();
-    it = landmarks_.emplace(landmark, l).first;
+    landmarks_.emplace(landmark, l);
   }
   current().observations.push_back({landmark, now});
 }
@@ -137,9 +135,9 @@ void SlidingWindow::add_stereo_factors(ceres::Problem& problem, const WindowCame
       Frame* anchor = frame_by_id(l.anchor);
       if (anchor == nullptr) continue;
       StereoReprojectionFactor& factor = reprojection_[used];
-      factor.set(camera, l.bearing, o.seen);
+      factor.set(camera, o.seen);
       double residuals[3];
-      const double* parameters[3] = {anchor->pose.data(), f.pose.data(), &l.inverse_depth};
+      const double* parameters[3] = {anchor->pose.data(), f.pose.data(), l.point.data()};
       if (!factor.Evaluate(parameters, residuals, nullptr)) continue;
       if (residuals[0] * residuals[0] + residuals[1] * residuals[1] + residuals[2] * residuals[2] >
           max_error2)
@@ -150,8 +148,10 @@ void SlidingWindow::add_stereo_factors(ceres::Problem& problem, const WindowCame
         l.index = static_cast<int>(in_problem_.size());
         in_problem_.push_back(&l);
       }
+      problem.AddResidualBlock(&factor, &huber_, anchor->pose.data(), f.pose.data(), l.point.data());
       Block b;
-      b.id = problem.AddResidualBlock(&factor, &huber_, anchor->pose.data(), f.pose.data(), &l.inverse_depth);
+      b.cost = &factor;
+      b.parameters = {anchor->pose.data(), f.pose.data(), l.point.data()};
       b.kind = BlockKind::kReprojection;
       b.landmark = l.index;
       b.first = static_cast<int>(anchor - frames_.data());
@@ -163,8 +163,10 @@ void SlidingWindow::add_stereo_factors(ceres::Problem& problem, const WindowCame
   for (std::size_t i = 0; i < in_problem_.size(); ++i) {
     Landmark& l = *in_problem_[i];
     anchor_[i].set(camera, l.anchor_seen);
+    problem.AddResidualBlock(&anchor_[i], &huber_, l.point.data());
     Block b;
-    b.id = problem.AddResidualBlock(&anchor_[i], &huber_, &l.inverse_depth);
+    b.cost = &anchor_[i];
+    b.parameters = {l.point.data(), nullptr, nullptr};
     b.kind = BlockKind::kAnchor;
     b.landmark = l.index;
     blocks_.push_back(b);
@@ -179,8 +181,10 @@ void SlidingWindow::add_wheel_factors(ceres::Problem& problem, WindowReport& rep
     WheelOdometryFactor& factor = wheel_[static_cast<std::size_t>(k)];
     factor.set(vehicle_from_camera_, f.wheels->delta, f.wheels->covariance, f.wheels->weight);
     Block b;
-    b.id = problem.AddResidualBlock(&factor, nullptr, frames_[static_cast<std::size_t>(k - 1)].pose.data(),
-                                    f.pose.data());
+    problem.AddResidualBlock(&factor, nullptr, frames_[static_cast<std::size_t>(k - 1)].pose.data(),
+                             f.pose.data());
+    b.cost = &factor;
+    b.parameters = {frames_[static_cast<std::size_t>(k - 1)].pose.data(), f.pose.data(), nullptr};
     b.kind = BlockKind::kWheel;
     b.first = k - 1;
     b.second = k;
@@ -226,7 +230,7 @@ WindowSolution SlidingWindow::solve(double disparity_offset, WindowReport& repor
     solver.num_threads = std::max(1, cv::getNumThreads());
     solver.logging_type = ceres::SILENT;
     auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-    for (Landmark* l : in_problem_) ordering->AddElementToGroup(&l->inverse_depth, 0);
+    for (Landmark* l : in_problem_) ordering->AddElementToGroup(l->point.data(), 0);
     for (int k = 0; k < count_; ++k)
       ordering->AddElementToGroup(frames_[static_cast<std::size_t>(k)].pose.data(), 1);
     solver.linear_solver_ordering = ordering;
@@ -234,7 +238,7 @@ WindowSolution SlidingWindow::solve(double disparity_offset, WindowReport& repor
     ceres::Solve(solver, &problem, &summary);
     report.active = summary.IsSolutionUsable();
     report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-    update_covariances(problem);
+    update_covariances();
   }
   solution.current = to_isometry(frames_[static_cast<std::size_t>(count_ - 1)].pose);
   solution.keyframe = to_isometry(frames_[static_cast<std::size_t>(std::max(0, count_ - 2))].pose);
@@ -244,66 +248,81 @@ WindowSolution SlidingWindow::solve(double disparity_offset, WindowReport& repor
   return solution;
 }
 
-void SlidingWindow::update_covariances(ceres::Problem& problem) {
+void SlidingWindow::update_covariances() {
   const int poses = count_ - 1;  // the fixed oldest is not a variable
   const int n = 6 * poses;
+  const std::size_t landmarks = in_problem_.size();
   schur_.setZero(n, n);
-  landmark_information_.assign(in_problem_.size(), 0.0);
-  landmark_poses_.setZero(static_cast<Eigen::Index>(in_problem_.size()), n);
-  touched_.assign(in_problem_.size(), 0);
+  landmark_information_.assign(landmarks, Eigen::Matrix3d::Zero());
+  landmark_poses_.assign(landmarks * static_cast<std::size_t>(poses), Eigen::Matrix<double, 3, 6>::Zero());
+  touched_.assign(landmarks, 0);
+  const double huber2 = std::pow(params_.huber_px / params_.pixel_sigma_px, 2);
 
   double residuals[6];
-  double jacobian_first[6 * 7], jacobian_second[6 * 7], jacobian_depth[3];
+  Eigen::Matrix<double, 6, 7, Eigen::RowMajor> first_ambient, second_ambient;
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> landmark_jacobian;
   for (const Block& b : blocks_) {
-    // Ceres refuses a Jacobian for the fixed pose, which is no variable here either.
-    double* jacobians[3] = {b.first > 0 ? jacobian_first : nullptr, b.second > 0 ? jacobian_second : nullptr,
-                            jacobian_depth};
-    double cost = 0;
+    double* jacobians[3] = {nullptr, nullptr, nullptr};
     if (b.kind == BlockKind::kAnchor) {
-      double* depth_only[1] = {jacobian_depth};
-      problem.EvaluateResidualBlock(b.id, true, &cost, residuals, depth_only);
-      landmark_information_[static_cast<std::size_t>(b.landmark)] += jacobian_depth[0] * jacobian_depth[0];
+      jacobians[0] = landmark_jacobian.data();
+    } else {
+      jacobians[0] = first_ambient.data();
+      jacobians[1] = second_ambient.data();
+      jacobians[2] = landmark_jacobian.data();
+    }
+    if (!b.cost->Evaluate(b.parameters.data(), residuals, jacobians)) continue;
+    const int rows = b.kind == BlockKind::kWheel ? 6 : 3;
+    // The Huber loss's weight at the solution, as iteratively reweighted least squares applies it.
+    double weight = 1;
+    if (b.kind != BlockKind::kWheel) {
+      const double s =
+          residuals[0] * residuals[0] + residuals[1] * residuals[1] + residuals[2] * residuals[2];
+      if (s > huber2) weight = std::sqrt(huber2 / s);
+    }
+    const auto l = static_cast<std::size_t>(b.landmark);
+    if (b.kind == BlockKind::kAnchor) {
+      landmark_information_[l] += weight * landmark_jacobian.transpose() * landmark_jacobian;
       continue;
     }
-    problem.EvaluateResidualBlock(b.id, true, &cost, residuals, jacobians);
-    const int rows = b.kind == BlockKind::kWheel ? 6 : 3;
+    // 3 rows laid out with a stride of 7 in the 6x7 buffers: the top rows are the Jacobian.
     using Tangent = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
-    const auto tangent = [&](const double* j) -> Tangent {
-      return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 7, Eigen::RowMajor>>(j, rows, 7)
+    const auto tangent = [&](const Eigen::Matrix<double, 6, 7, Eigen::RowMajor>& ambient) -> Tangent {
+      return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 7, Eigen::RowMajor>>(ambient.data(), rows,
+                                                                                         7)
           .leftCols<6>();
     };
     const int a = b.first - 1, c = b.second - 1;  // -1: the fixed pose
-    const Tangent first = a >= 0 ? tangent(jacobian_first) : Tangent::Zero(rows, 6);
-    const Tangent second = c >= 0 ? tangent(jacobian_second) : Tangent::Zero(rows, 6);
-    if (a >= 0) schur_.block<6, 6>(6 * a, 6 * a) += first.transpose() * first;
-    if (c >= 0) schur_.block<6, 6>(6 * c, 6 * c) += second.transpose() * second;
+    const Tangent first = tangent(first_ambient), second = tangent(second_ambient);
+    if (a >= 0) schur_.block<6, 6>(6 * a, 6 * a) += weight * first.transpose() * first;
+    if (c >= 0) schur_.block<6, 6>(6 * c, 6 * c) += weight * second.transpose() * second;
     if (a >= 0 && c >= 0) {
-      schur_.block<6, 6>(6 * a, 6 * c) += first.transpose() * second;
-      schur_.block<6, 6>(6 * c, 6 * a) += second.transpose() * first;
+      schur_.block<6, 6>(6 * a, 6 * c) += weight * first.transpose() * second;
+      schur_.block<6, 6>(6 * c, 6 * a) += weight * second.transpose() * first;
     }
     if (b.kind == BlockKind::kWheel) continue;
-    const auto l = static_cast<std::size_t>(b.landmark);
-    const Eigen::Map<const Eigen::Vector3d> depth(jacobian_depth);
-    landmark_information_[l] += depth.squaredNorm();
+    landmark_information_[l] += weight * landmark_jacobian.transpose() * landmark_jacobian;
+    const std::size_t row = l * static_cast<std::size_t>(poses);
     if (a >= 0) {
-      landmark_poses_.block<1, 6>(b.landmark, 6 * a) += depth.transpose() * first;
+      landmark_poses_[row + static_cast<std::size_t>(a)] += weight * landmark_jacobian.transpose() * first;
       touched_[l] |= 1u << a;
     }
     if (c >= 0) {
-      landmark_poses_.block<1, 6>(b.landmark, 6 * c) += depth.transpose() * second;
+      landmark_poses_[row + static_cast<std::size_t>(c)] += weight * landmark_jacobian.transpose() * second;
       touched_[l] |= 1u << c;
     }
   }
-  for (std::size_t l = 0; l < in_problem_.size(); ++l) {
-    if (landmark_information_[l] <= 0) continue;
-    const double inverse = 1.0 / landmark_information_[l];
+  for (std::size_t l = 0; l < landmarks; ++l) {
+    const Eigen::LLT<Eigen::Matrix3d> llt(landmark_information_[l]);
+    if (llt.info() != Eigen::Success) continue;
+    const std::size_t row = l * static_cast<std::size_t>(poses);
     for (int a = 0; a < poses; ++a) {
       if (!(touched_[l] >> a & 1u)) continue;
+      const Eigen::Matrix<double, 3, 6> solved =
+          llt.solve(landmark_poses_[row + static_cast<std::size_t>(a)]);
       for (int c = 0; c < poses; ++c) {
         if (!(touched_[l] >> c & 1u)) continue;
-        schur_.block<6, 6>(6 * a, 6 * c) -=
-            landmark_poses_.block<1, 6>(static_cast<Eigen::Index>(l), 6 * a).transpose() *
-            landmark_poses_.block<1, 6>(static_cast<Eigen::Index>(l), 6 * c) * inverse;
+        schur_.block<6, 6>(6 * c, 6 * a) -=
+            landmark_poses_[row + static_cast<std::size_t>(c)].transpose() * solved;
       }
     }
   }
@@ -339,15 +358,14 @@ void SlidingWindow::drop_oldest() {
       auto it = landmarks_.find(o.landmark);
       if (it == landmarks_.end() || it->second.anchor != leaving) continue;
       Landmark& l = it->second;
-      const Eigen::Vector3d in_anchor = Eigen::Vector3d(l.bearing.x(), l.bearing.y(), 1.0) / l.inverse_depth;
+      const Eigen::Vector3d in_anchor = Eigen::Vector3d(l.point[0], l.point[1], 1.0) / l.point[2];
       const Eigen::Vector3d p = frame_from_world * (world_from_leaving * in_anchor);
       if (!(p.z() > 0)) {
         landmarks_.erase(it);
         continue;
       }
       l.anchor = f.id;
-      l.bearing = p.head<2>() / p.z();
-      l.inverse_depth = 1.0 / p.z();
+      l.point = {p.x() / p.z(), p.y() / p.z(), 1.0 / p.z()};
       l.anchor_seen = o.seen;
     }
   }

@@ -45,10 +45,8 @@ WindowCamera WindowCamera::from(const StereoGeometry& geometry, double disparity
   return c;
 }
 
-void StereoReprojectionFactor::set(const WindowCamera& camera, const Eigen::Vector2d& bearing,
-                                   const StereoObservation& seen) {
+void StereoReprojectionFactor::set(const WindowCamera& camera, const StereoObservation& seen) {
   camera_ = camera;
-  bearing_ = bearing;
   seen_ = seen;
 }
 
@@ -56,10 +54,11 @@ bool StereoReprojectionFactor::Evaluate(double const* const* parameters, double*
                                         double** jacobians) const {
   const double* anchor = parameters[0];
   const double* frame = parameters[1];
-  const double inverse_depth = parameters[2][0];
+  const double* landmark = parameters[2];
+  const double inverse_depth = landmark[2];
   if (!(inverse_depth > 0)) return false;
   const Eigen::Matrix3d anchor_rotation = rotation_of(anchor), frame_rotation = rotation_of(frame);
-  const Eigen::Vector3d anchor_point = Eigen::Vector3d(bearing_.x(), bearing_.y(), 1.0) / inverse_depth;
+  const Eigen::Vector3d anchor_point = Eigen::Vector3d(landmark[0], landmark[1], 1.0) / inverse_depth;
   const Eigen::Vector3d rotated = anchor_rotation * anchor_point;  // world-aligned, from the anchor
   const Eigen::Vector3d from_frame =
       rotated + Eigen::Vector3d(anchor[0] - frame[0], anchor[1] - frame[1], anchor[2] - frame[2]);
@@ -94,27 +93,40 @@ bool StereoReprojectionFactor::Evaluate(double const* const* parameters, double*
     j.col(6).setZero();
   }
   if (jacobians[2] != nullptr) {
-    Eigen::Map<Eigen::Vector3d> j(jacobians[2]);
-    j = -d_world * rotated / inverse_depth;
+    // d anchor point / d (x/z, y/z, 1/z)
+    Eigen::Matrix3d d_landmark;
+    d_landmark.col(0) = Eigen::Vector3d(1.0 / inverse_depth, 0, 0);
+    d_landmark.col(1) = Eigen::Vector3d(0, 1.0 / inverse_depth, 0);
+    d_landmark.col(2) = -anchor_point / inverse_depth;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> j(jacobians[2]);
+    j = d_world * anchor_rotation * d_landmark;
   }
   return true;
 }
 
-void AnchorDisparityFactor::set(const WindowCamera& camera, const StereoObservation& anchor) {
+void AnchorReprojectionFactor::set(const WindowCamera& camera, const StereoObservation& seen) {
   camera_ = camera;
-  measured_u_right_minus_left_ = anchor.u_right - anchor.u_left;
+  seen_ = seen;
 }
 
-bool AnchorDisparityFactor::Evaluate(double const* const* parameters, double* residuals,
-                                     double** jacobians) const {
-  const double inverse_depth = parameters[0][0];
-  residuals[0] =
-      (camera_.disparity_bias - camera_.focal_baseline * inverse_depth - measured_u_right_minus_left_) *
-      camera_.inverse_sigma;
+bool AnchorReprojectionFactor::Evaluate(double const* const* parameters, double* residuals,
+                                        double** jacobians) const {
+  const double* landmark = parameters[0];
+  const double s = camera_.inverse_sigma;
+  const double u = camera_.fx * landmark[0] + camera_.cx;
+  residuals[0] = (u - seen_.u_left) * s;
+  residuals[1] = (camera_.fy * landmark[1] + camera_.cy - seen_.v) * s;
+  residuals[2] = (u - camera_.focal_baseline * landmark[2] + camera_.disparity_bias - seen_.u_right) * s;
   if (jacobians != nullptr && jacobians[0] != nullptr) {
-    jacobians[0][0] = -camera_.focal_baseline * camera_.inverse_sigma;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> j(jacobians[0]);
+    j << camera_.fx * s, 0, 0, 0, camera_.fy * s, 0, camera_.fx * s, 0, -camera_.focal_baseline * s;
   }
   return true;
+}
+
+Eigen::Vector3d anchored_landmark(const WindowCamera& camera, const StereoObservation& seen) {
+  return {(seen.u_left - camera.cx) / camera.fx, (seen.v - camera.cy) / camera.fy,
+          (seen.u_left - seen.u_right + camera.disparity_bias) / camera.focal_baseline};
 }
 
 void WheelOdometryFactor::set(const Eigen::Isometry3d& vehicle_from_camera,

@@ -76,8 +76,10 @@ enum class Estimator : std::uint8_t {
 const char* to_string(Estimator estimator);  // "two-frame" or "window"
 
 struct WindowParams {
-  int keyframes = 6;  // poses in the window besides the current frame's
-  int max_iterations = 4;
+  // Poses in the window besides the current frame's. 4 and 3 iterations: on KITTI 06 and track20 at 40 %
+  // (seeds 1-3) as accurate as 6-10 keyframes and 4 iterations, and half the solve time.
+  int keyframes = 4;
+  int max_iterations = 3;
   double pixel_sigma_px = 0.5;
   double huber_px = 1.0;
   // A landmark's observation whose reprojection at the initial estimate is further off than this never

@@ -14,12 +14,14 @@
 // re-anchored at the next window frame that sees them.
 //
 // The covariance of each pose is the inverse of the Schur complement of the problem's Gauss-Newton
-// information on the landmarks, relative to the fixed pose, plus the fixed pose's own absolute covariance
-// carried along. The Ceres problem is built anew for each solve from the window's reused state.
+// information on the landmarks (each residual weighted as the Huber loss weights it at the solution),
+// relative to the fixed pose, plus the fixed pose's own absolute covariance carried along. The Ceres problem
+// is built anew for each solve from the window's reused state.
 #include <ceres/loss_function.h>
 #include <ceres/problem.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -83,16 +85,16 @@ class SlidingWindow {
     std::vector<Observation> observations;
   };
   struct Landmark {
-    std::uint64_t anchor = 0;  // the id of the frame it is anchored in
-    Eigen::Vector2d bearing = Eigen::Vector2d::Zero();
+    std::uint64_t anchor = 0;       // the id of the frame it is anchored in
+    std::array<double, 3> point{};  // x/z, y/z, 1/z in the anchor (window_factors.hpp)
     StereoObservation anchor_seen;
-    double inverse_depth = 0;
     std::uint64_t solve = 0;  // the solve that last put it into a problem
     int index = -1;           // its index in that problem's covariance bookkeeping
   };
   enum class BlockKind : std::uint8_t { kReprojection, kAnchor, kWheel };
   struct Block {
-    ceres::ResidualBlockId id = nullptr;
+    const ceres::CostFunction* cost = nullptr;
+    std::array<const double*, 3> parameters{};
     BlockKind kind = BlockKind::kReprojection;
     int landmark = -1;            // problem index
     int first = -1, second = -1;  // window slots of its poses (first: anchor or earlier frame)
@@ -104,7 +106,7 @@ class SlidingWindow {
   void drop_oldest();
   void add_stereo_factors(ceres::Problem& problem, const WindowCamera& camera);
   void add_wheel_factors(ceres::Problem& problem, WindowReport& report);
-  void update_covariances(ceres::Problem& problem);
+  void update_covariances();
 
   WindowParams params_;
   StereoGeometry geometry_;
@@ -121,13 +123,15 @@ class SlidingWindow {
   std::vector<Landmark*> in_problem_;
   // Reused across solves; a deque, since Ceres holds pointers to them and cost functions cannot move.
   std::deque<StereoReprojectionFactor> reprojection_;
-  std::deque<AnchorDisparityFactor> anchor_;
+  std::deque<AnchorReprojectionFactor> anchor_;
   std::deque<WheelOdometryFactor> wheel_;
   std::vector<Block> blocks_;
+  // The Gauss-Newton information, for the covariances: of the poses (less the fixed one), of each landmark,
+  // and between each landmark and each pose (landmark-major, a 3x6 block per pose).
   Eigen::MatrixXd schur_;
-  std::vector<double> landmark_information_;
+  std::vector<Eigen::Matrix3d> landmark_information_;
+  std::vector<Eigen::Matrix<double, 3, 6>> landmark_poses_;
   std::vector<std::uint32_t> touched_;  // per landmark, bit k: it meets the (k+1)th window pose
-  Eigen::MatrixXd landmark_poses_;      // landmark x (6 per non-fixed pose): the off-diagonal information
 };
 
 }  // namespace ravon::vo

@@ -2,15 +2,14 @@
 // The window's factors (DESIGN.md step 8b), as Ceres cost functions on WindowPose blocks (window_pose.hpp)
 // and anchored inverse depths.
 //
-// A landmark is its bearing in the keyframe that first saw it in stereo (the anchor), fixed at that
-// observation's left pixel, and one free inverse depth. Stereo gives every landmark a depth at once, so
-// 3D points would be as well initialised; inverse depth is chosen because it leaves one parameter per
-// landmark instead of three (the Schur complement then eliminates scalars) and because its error is close to
-// Gaussian for the far points, whose disparity is a few pixels, where a point's depth error is not.
+// A landmark is anchored in the keyframe that first saw it in stereo (the anchor): its normalised image
+// coordinates there and its inverse depth, (x/z, y/z, 1/z). Stereo gives every landmark a depth at once, so
+// 3D points would be as well initialised; anchored inverse depth is chosen because its error is close to
+// Gaussian for the far points, whose disparity is a few pixels, where a point's depth error is not, and
+// because the anchor's own observation is then linear in it.
 //
 // - StereoReprojection: the landmark seen in stereo from another window frame: left (u, v) and right u.
-// - AnchorDisparity: the anchor's own right-image u, which is all of the anchor's observation that the
-//   bearing leaves free.
+// - AnchorReprojection: the same in the anchor itself, where only the landmark is free.
 // - WheelOdometry: the vehicle's motion between two window frames against the wheels' (vo::MotionPrior's
 //   vehicle_delta and vehicle_covariance), through the camera-to-vehicle extrinsics.
 // Every residual is whitened: in units of its standard deviation.
@@ -32,30 +31,32 @@ struct WindowCamera {
   static WindowCamera from(const StereoGeometry& geometry, double disparity_offset, double pixel_sigma_px);
 };
 
-class StereoReprojectionFactor final : public ceres::SizedCostFunction<3, 7, 7, 1> {
+class StereoReprojectionFactor final : public ceres::SizedCostFunction<3, 7, 7, 3> {
  public:
   StereoReprojectionFactor() = default;
-  // `bearing`: the anchor's normalised image coordinates (x/z, y/z); `seen`: the observation in the frame.
-  void set(const WindowCamera& camera, const Eigen::Vector2d& bearing, const StereoObservation& seen);
-  // parameters: the anchor pose, the observing frame's pose, the inverse depth.
+  void set(const WindowCamera& camera, const StereoObservation& seen);
+  // parameters: the anchor pose, the observing frame's pose, the landmark (x/z, y/z, 1/z in the anchor).
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
   WindowCamera camera_;
-  Eigen::Vector2d bearing_ = Eigen::Vector2d::Zero();
   StereoObservation seen_;
 };
 
-class AnchorDisparityFactor final : public ceres::SizedCostFunction<1, 1> {
+class AnchorReprojectionFactor final : public ceres::SizedCostFunction<3, 3> {
  public:
-  AnchorDisparityFactor() = default;
-  void set(const WindowCamera& camera, const StereoObservation& anchor);
+  AnchorReprojectionFactor() = default;
+  void set(const WindowCamera& camera, const StereoObservation& seen);
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
   WindowCamera camera_;
-  double measured_u_right_minus_left_ = 0;
+  StereoObservation seen_;
 };
+
+// The landmark that an anchor's stereo observation gives; its inverse depth is not positive where the
+// observation's disparity is not.
+Eigen::Vector3d anchored_landmark(const WindowCamera& camera, const StereoObservation& seen);
 
 class WheelOdometryFactor final : public ceres::SizedCostFunction<6, 7, 7> {
  public:
