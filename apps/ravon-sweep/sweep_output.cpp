@@ -103,7 +103,12 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
 
 hal::Status write_plot(const std::string& path, const std::vector<CellResult>& cells) {
   std::map<std::string, std::vector<const CellResult*>> by_scenario;
-  for (const CellResult& c : cells) by_scenario[mocks::sim::to_string(c.options.scenario)].push_back(&c);
+  // One panel per scenario and estimator.
+  for (const CellResult& c : cells) {
+    by_scenario[std::string(mocks::sim::to_string(c.options.scenario)) + " " +
+                vo::to_string(c.options.estimator)]
+        .push_back(&c);
+  }
   constexpr int kPanelW = 520, kPanelH = 360, kLeft = 60, kBottom = 50, kTop = 30, kRight = 20;
   cv::Mat image(kPanelH, kPanelW * std::max<int>(1, static_cast<int>(by_scenario.size())), CV_8UC3,
                 cv::Scalar(255, 255, 255));

@@ -30,14 +30,15 @@ double median(std::vector<double> values) {
 
 // track20, seed 1, at the quick tests' 320x240 unless told.
 CellResult run(double coverage, int width = 320, int height = 240, std::uint64_t seed = 1,
-               bool oracle = false) {
+               bool oracle = false, ravon::vo::Estimator estimator = ravon::vo::Estimator::kTwoFrame) {
   const RunOptions options{.scenario = ravon::mocks::sim::Scenario::kTrack20,
                            .seed = seed,
                            .coverage = coverage,
                            .width = width,
                            .height = height,
                            .overlay_dir = {},
-                           .oracle = oracle};
+                           .oracle = oracle,
+                           .estimator = estimator};
   auto cell = ravon::sweep::run_cell(options);
   EXPECT_TRUE(cell) << (cell ? "" : cell.error().message);
   return cell ? *cell : CellResult{};
@@ -165,8 +166,9 @@ TEST(SlipRegression, SpinningWheelsOnAStuckVehicleAreFlaggedWithoutFalseAlarmsAn
   EXPECT_LE(on.end_drift_percent, 2 * cell->off.end_drift_percent + 0.1);
 }
 
-CellResult run_full_size(double coverage, std::uint64_t seed = 1) {
-  return run(coverage, 640, 480, seed);
+CellResult run_full_size(double coverage, std::uint64_t seed = 1,
+                         ravon::vo::Estimator estimator = ravon::vo::Estimator::kTwoFrame) {
+  return run(coverage, 640, 480, seed, false, estimator);
 }
 
 // The issue's targets where they are met, at the sweep's full size (640x480). Steps where vision finds no
@@ -180,15 +182,17 @@ TEST(SweepIssueTargets, At25PercentTheGateFindsTheWrongFlowAt60NothingFails) {
   EXPECT_EQ(run_full_size(0.60).on.failures, 0);
 }
 
-// The issue asks for <= 1 % at 40 %; over seeds 1-3 the drift is 0.4, 0.9 and 1.5 %, and the median is
-// asserted. A gate that loses the static world under a large disturber and follows the disturber instead,
-// as this one did before pass 2 sampled nearest the prediction first, drifts 6-11 % on seeds 2-3; one that
-// takes a spread disturber for slipping wheels, as it did before it asked whether wheels could explain the
-// difference, drifts 1.2, 1.4 and 3.9 %.
-TEST(SweepIssueTargets, At40PercentTheMedianDriftOfThreeSeedsStaysWithinOnePercent) {
+// Issue 9 asks for <= 1 % at 40 %; over seeds 1-3 the drift is 0.4, 0.9 and 1.5 % (two-frame) and 0.4, 0.8
+// and 1.4 % (window), and the median is asserted for each estimator. A gate that loses the static world under
+// a large disturber and follows the disturber instead, as this one did before pass 2 sampled nearest the
+// prediction first, drifts 6-11 % on seeds 2-3; one that takes a spread disturber for slipping wheels, as it
+// did before it asked whether wheels could explain the difference, drifts 1.2, 1.4 and 3.9 %.
+class SweepAt40Percent : public ::testing::TestWithParam<ravon::vo::Estimator> {};
+
+TEST_P(SweepAt40Percent, TheMedianDriftOfThreeSeedsStaysWithinOnePercent) {
   std::array<double, 3> drift{};
   for (std::uint64_t seed = 1; seed <= drift.size(); ++seed) {
-    const CellResult cell = run_full_size(0.40, seed);
+    const CellResult cell = run_full_size(0.40, seed, GetParam());
     EXPECT_EQ(cell.on.failures, 0) << "seed " << seed;
     EXPECT_LT(cell.on.end_drift_percent, 0.5 * cell.off.end_drift_percent) << "seed " << seed;
     drift[seed - 1] = cell.on.end_drift_percent;
@@ -196,6 +200,12 @@ TEST(SweepIssueTargets, At40PercentTheMedianDriftOfThreeSeedsStaysWithinOnePerce
   std::ranges::sort(drift);
   EXPECT_LE(drift[1], 1.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Estimators, SweepAt40Percent,
+                         ::testing::Values(ravon::vo::Estimator::kTwoFrame, ravon::vo::Estimator::kWindow),
+                         [](const auto& param_info) {
+                           return param_info.param == ravon::vo::Estimator::kWindow ? "Window" : "TwoFrame";
+                         });
 
 // Not met (see the sweep report): at 40 % the drift stays above 1.5 x the clean run's, whose drift is only
 // about 0.13 %. The oracle control (ravon-sweep --oracle), a perfect wrong-flow classifier, drifts 1.7-3 %

@@ -1,5 +1,6 @@
 // Accuracy regression on the real data in ../shared/data (skipped when it is absent): the KITTI 06
-// excerpt against its ground truth, and the nearly still EuRoC head for drift while standing.
+// excerpt against its ground truth, and the nearly still EuRoC head for drift while standing, with each
+// estimator.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,8 +22,10 @@ struct RunResult {
   int failures = 0;
 };
 
-RunResult run(const mocks::dataset::StereoDataset& dataset) {
-  auto odometry = StereoOdometry::create(dataset.calibration);
+RunResult run(const mocks::dataset::StereoDataset& dataset, Estimator estimator) {
+  OdometryParams params;
+  params.estimator = estimator;
+  auto odometry = StereoOdometry::create(dataset.calibration, params);
   EXPECT_TRUE(odometry) << odometry.error().message;
   RunResult out;
   if (!odometry) return out;
@@ -44,14 +47,16 @@ RunResult run(const mocks::dataset::StereoDataset& dataset) {
   return out;
 }
 
-TEST(DataRegression, Kitti06ExcerptKeepsItsAccuracy) {
+class DataRegression : public ::testing::TestWithParam<Estimator> {};
+
+TEST_P(DataRegression, Kitti06ExcerptKeepsItsAccuracy) {
   const auto folder = shared_data() / "kitti/sequences/06";
   if (!std::filesystem::exists(folder))
     GTEST_SKIP() << "no KITTI excerpt at " << folder << " (set RAVON_SHARED_DATA)";
   auto dataset = mocks::dataset::load_stereo_dataset(folder);
   ASSERT_TRUE(dataset) << dataset.error().message;
   ASSERT_FALSE(dataset->ground_truth.empty());
-  const RunResult r = run(*dataset);
+  const RunResult r = run(*dataset, GetParam());
   ASSERT_EQ(r.camera.size(), dataset->pairs.size());
   eval::Trajectory truth;
   for (const auto& p : dataset->ground_truth) truth.push_back(to_isometry(p.pose));
@@ -59,35 +64,47 @@ TEST(DataRegression, Kitti06ExcerptKeepsItsAccuracy) {
   RecordProperty("end_drift_percent", std::to_string(m.end_drift_percent));
   RecordProperty("ate_rmse_m", std::to_string(m.ate_rmse_m));
   RecordProperty("rpe1_percent", std::to_string(m.rpe1.translation_percent));
-  std::printf("KITTI 06 0-%d: drift %.3f %%, ATE %.3f m, RPE1 %.3f %% %.4f deg\n", m.frames - 1,
-              m.end_drift_percent, m.ate_rmse_m, m.rpe1.translation_percent, m.rpe1.rotation_deg);
+  std::printf("KITTI 06 0-%d, %s: drift %.3f %%, ATE %.3f m, RPE1 %.3f %% %.4f deg\n", m.frames - 1,
+              to_string(GetParam()), m.end_drift_percent, m.ate_rmse_m, m.rpe1.translation_percent,
+              m.rpe1.rotation_deg);
   EXPECT_EQ(r.failures, 0);
-  // The issue's bar is 0.6 % drift, 0.25 m ATE and 0.8 % RPE-1. This pipeline measures 0.65 %, 0.25 m and
-  // 0.89 %: the scale error is gone (the online disparity offset), what remains is a constant ~0.25 deg
-  // offset of the translation direction against the ground truth. These limits guard what is reached;
-  // tighten them to the bar once it is met.
-  EXPECT_LE(m.end_drift_percent, 0.75);
-  EXPECT_LE(m.ate_rmse_m, 0.28);
-  EXPECT_LE(m.rpe1.translation_percent, 0.95);
+  // Issue 20's bar is 0.55 % drift, 0.22 m ATE and 0.80 % RPE-1. The two-frame estimator measures 0.65 %,
+  // 0.25 m and 0.89 %; the window 0.81 %, 0.28 m and 0.82 %: a better RPE-1, and a constant ~0.25 deg
+  // offset of the translation direction against the ground truth in both. These limits guard what is
+  // reached; tighten them to the bar once it is met.
+  if (GetParam() == Estimator::kWindow) {
+    EXPECT_LE(m.end_drift_percent, 0.9);
+    EXPECT_LE(m.ate_rmse_m, 0.31);
+    EXPECT_LE(m.rpe1.translation_percent, 0.87);
+  } else {
+    EXPECT_LE(m.end_drift_percent, 0.75);
+    EXPECT_LE(m.ate_rmse_m, 0.28);
+    EXPECT_LE(m.rpe1.translation_percent, 0.95);
+  }
 }
 
-TEST(DataRegression, EurocHeadStandingStillDoesNotDrift) {
+TEST_P(DataRegression, EurocHeadStandingStillDoesNotDrift) {
   const auto folder = shared_data() / "euroc/V1_01_easy_head";
   if (!std::filesystem::exists(folder))
     GTEST_SKIP() << "no EuRoC head at " << folder << " (set RAVON_SHARED_DATA)";
   auto dataset = mocks::dataset::load_stereo_dataset(folder);
   ASSERT_TRUE(dataset) << dataset.error().message;
   ASSERT_FALSE(dataset->calibration.rectified);  // raw distorted images: rectification is exercised
-  const RunResult r = run(*dataset);
+  const RunResult r = run(*dataset, GetParam());
   ASSERT_EQ(r.vehicle.size(), dataset->pairs.size());
   const Eigen::Isometry3d net = r.vehicle.front().inverse() * r.vehicle.back();
   const double rotation_deg = Eigen::AngleAxisd(net.linear()).angle() * 180.0 / 3.14159265358979323846;
-  std::printf("EuRoC head, %zu frames: net motion %.4f m, %.4f deg, %d failures\n", r.vehicle.size(),
-              net.translation().norm(), rotation_deg, r.failures);
+  std::printf("EuRoC head, %zu frames, %s: net motion %.4f m, %.4f deg, %d failures\n", r.vehicle.size(),
+              to_string(GetParam()), net.translation().norm(), rotation_deg, r.failures);
   EXPECT_EQ(r.failures, 0);
   EXPECT_LT(net.translation().norm(), 0.01);
   EXPECT_LT(rotation_deg, 0.2);
 }
+
+INSTANTIATE_TEST_SUITE_P(Estimators, DataRegression,
+                         ::testing::Values(Estimator::kTwoFrame, Estimator::kWindow), [](const auto& info) {
+                           return info.param == Estimator::kWindow ? "Window" : "TwoFrame";
+                         });
 
 }  // namespace
 }  // namespace ravon::vo
