@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <opencv2/core/utility.hpp>
@@ -14,6 +15,7 @@
 #include "outputs.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "rig_setup.hpp"
+#include "vo_publication.hpp"
 
 int main(int argc, char** argv) {
   using namespace ravon;
@@ -25,7 +27,7 @@ int main(int argc, char** argv) {
   double disturbers = 0;
   int threads = 1;
   std::size_t max_frames = 0, queue_capacity = 4;
-  bool no_display = false;
+  bool no_display = false, no_publish = false;
   std::optional<vo::Estimator> estimator;
   auto* config =
       app.add_option("--config", config_file, "rig file (apps/rig/examples/{sim,bench,vehicle}.yaml)")
@@ -68,6 +70,11 @@ int main(int argc, char** argv) {
   app.add_option("--odometry-dds", dds_odometry,
                  "take the wheel odometry from this ROS 2 topic over DDS (e.g. /odom, as ravon-odom-node "
                  "publishes it) instead of the rig's CAN side");
+  app.add_flag(
+      "--no-publish", no_publish,
+      "do not publish over DDS. By default, as a ROS 2 odometry node does, every pose goes out as "
+      "nav_msgs/Odometry on /vo/odom and as the transform odom -> base_link on /tf, and the state "
+      "as ravon_msgs/VoStatus on /vo/status (names from the rig's dds section; drivers/dds/README.md)");
   CLI11_PARSE(app, argc, argv);
   cv::setNumThreads(threads);
   pipeline::install_stop_handlers();
@@ -128,18 +135,32 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  std::optional<apps::VoPublication> publication;
+  if (rig.dds.publish && !no_publish) {
+    auto publisher = apps::open_vo_publisher(*setup, rig.dds);
+    if (publisher) {
+      publication.emplace(std::move(*publisher), **outputs);
+      spdlog::info("publishing {}, {} ({} -> {}) and {}", rig.dds.vo_topic, rig.dds.tf_topic,
+                   rig.dds.odom_frame, rig.dds.base_frame, rig.dds.status_topic);
+    } else {
+      spdlog::warn("not publishing over DDS: {}", publisher.error().message);
+    }
+  }
+  apps::PoseSink& sink = publication ? static_cast<apps::PoseSink&>(*publication) : **outputs;
+
   apps::RunOptions& options = setup->options;
   options.queue_capacity = queue_capacity;
   options.max_frames = max_frames;
   options.overlay = !overlay_dir.empty() || display;
-  auto summary = apps::run_pipeline(frames, setup->priors ? &*setup->priors : nullptr, setup->feed.get(),
-                                    options, **outputs);
+  auto summary =
+      apps::run_pipeline(frames, setup->priors ? &*setup->priors : nullptr, setup->feed.get(), options, sink);
   if (setup->feed) setup->feed->stop();
   if (!summary) {
     spdlog::error("{}", summary.error().message);
     return 1;
   }
   const bool written = (*outputs)->finish(*summary);
+  if (publication) std::printf("%s\n", apps::format(publication->report()).c_str());
   if (summary->error) {
     spdlog::error("{}", summary->error->message);
     return 1;

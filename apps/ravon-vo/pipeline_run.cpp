@@ -319,6 +319,7 @@ class Run {
       }
       record.camera_pose = pose;
       record.vehicle_pose = vehicle_from_camera * pose * camera_from_vehicle;
+      record.ingest_ns = item->ingest_ns;
       record.ingest_to_pose_ns = steady_ns() - item->ingest_ns;
       if (live_) record.exposure_to_pose_ns = timesync::system_now().ns - item->t_ns;
       record.dropped =

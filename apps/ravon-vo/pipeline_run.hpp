@@ -81,6 +81,7 @@ struct PoseRecord {
   std::optional<vo::Matrix6d> camera_covariance, vehicle_covariance;
   std::optional<Eigen::Isometry3d> truth;
   std::optional<std::int64_t> exposure_to_pose_ns;  // sources stamped on this host's system clock
+  std::int64_t ingest_ns = 0;                       // the driver's receive, on the steady clock
   std::int64_t ingest_to_pose_ns = 0;               // from the driver's receive to the pose
   std::uint64_t dropped = 0;                        // frames the queues dropped so far
   cv::Mat overlay;                                  // RunOptions::overlay, frames with images

@@ -114,4 +114,14 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
   return setup;
 }
 
+hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig::DdsConfig& dds) {
+  if (!setup.participant) {
+    auto participant = drivers::dds::Participant::create();
+    if (!participant) return tl::unexpected(participant.error());
+    setup.participant.emplace(std::move(*participant));
+  }
+  return drivers::dds::VoPublisher::create(
+      *setup.participant, {dds.vo_topic, dds.status_topic, dds.tf_topic, {dds.odom_frame, dds.base_frame}});
+}
+
 }  // namespace ravon::apps

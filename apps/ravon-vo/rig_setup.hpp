@@ -8,6 +8,7 @@
 #include <string>
 
 #include "drivers/dds/participant.hpp"
+#include "drivers/dds/vo_publisher.hpp"
 #include "frame_source.hpp"
 #include "hal/result.hpp"
 #include "odometry_input/odometry_feed.hpp"
@@ -18,7 +19,8 @@
 namespace ravon::apps {
 
 struct Setup {
-  std::optional<drivers::dds::Participant> participant;  // DDS odometry only; outlives the feed
+  // DDS odometry or publishing only; outlives the feed and the publisher.
+  std::optional<drivers::dds::Participant> participant;
   std::unique_ptr<FrameSource> frames;
   std::unique_ptr<odometry_input::OdometryFeed> feed;  // null: no odometry
   std::optional<odometry_input::PriorBuilder> priors;
@@ -35,5 +37,9 @@ rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& fo
 // is given, from that ROS 2 odometry topic over DDS (another computer's ravon-odom-node) instead.
 hal::Result<Setup> open_rig(const rig::RigConfig& rig,
                             const std::optional<std::string>& dds_odometry_topic = std::nullopt);
+
+// The publisher of the rig's dds section, on the setup's participant (made here when the odometry did not
+// need one).
+hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig::DdsConfig& dds);
 
 }  // namespace ravon::apps

@@ -9,7 +9,8 @@ add_library(
   src/can_section.cpp
   src/extrinsics_section.cpp
   src/time_section.cpp
-  src/vo_section.cpp)
+  src/vo_section.cpp
+  src/dds_section.cpp)
 add_library(ravon::rig ALIAS ravon_rig)
 target_include_directories(ravon_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ravon_rig PUBLIC yaml-cpp ravon::hal ravon::aravis ravon::can ravon::vo ravon::timesync ravon::mocks)

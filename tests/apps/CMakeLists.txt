@@ -6,6 +6,8 @@ target_compile_definitions(apps_tests PRIVATE RAVON_SIM_BINARY="$<TARGET_FILE:ra
 # and the program under SIGTERM.
 ravon_add_test(ravon_vo_pipeline_tests SOURCES ravon_vo_pipeline_test.cpp ravon_vo_faults_test.cpp
   ravon_vo_unreadable_image_test.cpp thinned_path_test.cpp LINKS ravon_vo_app LABELS threaded)
+# What goes out on /vo/odom and /vo/status, from pose records (no DDS).
+ravon_add_test(ravon_vo_publication_tests SOURCES vo_publication_test.cpp LINKS ravon_vo_app)
 ravon_add_test(ravon_vo_signal_tests SOURCES ravon_vo_signal_test.cpp LINKS ravon::hal LABELS threaded)
 add_dependencies(ravon_vo_signal_tests ravon-vo)
 target_compile_definitions(ravon_vo_signal_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")

@@ -227,7 +227,8 @@ TEST(VoPoseConversion, RoundTripsAFullPoseThroughBothMessages) {
 
   OdometryMsg odometry{};
   to_ros_odometry(pose, frames, odometry);
-  EXPECT_EQ(odometry.twist.covariance[0], -1);
+  for (std::size_t i = 0; i < 36; ++i)
+    EXPECT_EQ(odometry.twist.covariance[i], i % 7 == 0 ? kUnobservedVariance : 0) << "no twist: " << i;
   PoseWithCovarianceStampedMsg stamped{};
   const std::string frame = "vo_world";
   to_ros_pose_stamped(pose, frame, stamped);
@@ -243,6 +244,36 @@ TEST(VoPoseConversion, RoundTripsAFullPoseThroughBothMessages) {
   }
 }
 
+TEST(VoPoseConversion, CarriesTheTwistAndGivesTheTransform) {
+  VoPose pose;
+  pose.stamp = hal::SystemTime{5'250'000'000};
+  pose.world_from_body.rotation = rotation_from_quaternion({0, 0, 0.6, 0.8});
+  pose.world_from_body.translation = {3, 4, 0.25};
+  pose.twist.emplace();
+  pose.twist->linear = {1.25, -0.5, 0.1};
+  pose.twist->angular = {0.01, 0.02, 0.3};
+  for (std::size_t i = 0; i < 36; ++i) pose.twist->covariance[i] = static_cast<double>(i) + 1;
+  const FrameIds frames{"odom", "base_link"};
+
+  OdometryMsg odometry{};
+  to_ros_odometry(pose, frames, odometry);
+  EXPECT_EQ(odometry.twist.twist.linear.y, -0.5);
+  EXPECT_EQ(odometry.twist.twist.angular.z, 0.3);
+  for (std::size_t i = 0; i < 36; ++i) EXPECT_EQ(odometry.twist.covariance[i], static_cast<double>(i) + 1);
+
+  TransformStampedMsg transform{};
+  to_ros_transform(pose, frames, transform);
+  EXPECT_STREQ(transform.header.frame_id, "odom");
+  EXPECT_STREQ(transform.child_frame_id, "base_link");
+  EXPECT_EQ(transform.header.stamp.sec, 5);
+  EXPECT_EQ(transform.header.stamp.nanosec, 250'000'000u);
+  EXPECT_EQ(transform.transform.translation.x, 3);
+  EXPECT_EQ(transform.transform.translation.z, 0.25);
+  EXPECT_NEAR(transform.transform.rotation.z, 0.6, 1e-12);
+  EXPECT_NEAR(transform.transform.rotation.w, 0.8, 1e-12);
+  EXPECT_EQ(transform.transform.rotation.z, odometry.pose.pose.orientation.z) << "the same pose on both";
+}
+
 TEST(StatusConversion, VoStatusComputesTheShareAndRefusesUnknownHealth) {
   const VoStatus status{hal::SystemTime{5}, 200, 50, 120, VoHealth::kDegraded};
   const std::string frame = "camera";
@@ -254,6 +285,21 @@ TEST(StatusConversion, VoStatusComputesTheShareAndRefusesUnknownHealth) {
   ASSERT_TRUE(back);
   EXPECT_EQ(back->inliers, 120u);
   EXPECT_EQ(back->health, VoHealth::kDegraded);
+
+  VoStatus flagged = status;
+  flagged.vision_only = true;
+  flagged.camera_lost = true;
+  flagged.receive_to_pose_ns = 7'500'000;
+  to_ros_vo_status(flagged, frame, message);
+  const auto flags = vo_status_from_ros(message);
+  ASSERT_TRUE(flags);
+  EXPECT_TRUE(flags->vision_only);
+  EXPECT_FALSE(flags->prior_distrusted);
+  EXPECT_TRUE(flags->camera_lost);
+  EXPECT_EQ(flags->receive_to_pose_ns, 7'500'000);
+  message.receive_to_pose_ns = -1;
+  EXPECT_FALSE(vo_status_from_ros(message)) << "a negative latency";
+  message.receive_to_pose_ns = 0;
 
   message.health = 9;
   EXPECT_NE(vo_status_from_ros(message).error().message.find("health 9"), std::string::npos);

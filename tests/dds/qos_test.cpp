@@ -91,10 +91,12 @@ TEST_P(Ros2ReaderMatches, TheWheelOdometry) {
   EXPECT_EQ(publisher.subscribers(), 1u);
 }
 
-TEST_P(Ros2ReaderMatches, TheVoPoseAndStatus) {
-  const VoPublisherConfig config{private_topic("/vo/odom"), private_topic("/vo/status"), {}};
+TEST_P(Ros2ReaderMatches, TheVoPoseTransformAndStatus) {
+  const VoPublisherConfig config{
+      private_topic("/vo/odom"), private_topic("/vo/status"), private_topic("/tf"), {}};
   auto publisher = VoPublisher::create(*writers, config).value();
   ForeignReader<OdometryMsg> poses(*readers, config.pose_topic, GetParam());
+  ForeignReader<TfMessageMsg> transforms(*readers, config.tf_topic, GetParam());
   ForeignReader<VoStatusMsg> statuses(*readers, config.status_topic, GetParam());
   VoPose pose;
   pose.stamp = hal::SystemTime{9'000'000'000};
@@ -105,6 +107,14 @@ TEST_P(Ros2ReaderMatches, TheVoPoseAndStatus) {
             0u)
       << "no pose received";
   EXPECT_GT(publish_until_received(
+                transforms, [&] { return publisher.publish(pose).has_value(); },
+                [](const TfMessageMsg& got) {
+                  ASSERT_EQ(got.transforms._length, 1u);
+                  EXPECT_EQ(got.transforms._buffer[0].transform.translation.z, 3);
+                }),
+            0u)
+      << "no transform received";
+  EXPECT_GT(publish_until_received(
                 statuses,
                 [&] {
                   return publisher.publish(VoStatus{pose.stamp, 100, 10, 80, VoHealth::kOk}).has_value();
@@ -113,6 +123,7 @@ TEST_P(Ros2ReaderMatches, TheVoPoseAndStatus) {
             0u)
       << "no status received";
   EXPECT_EQ(poses.incompatible_qos(), 0u);
+  EXPECT_EQ(transforms.incompatible_qos(), 0u);
   EXPECT_EQ(statuses.incompatible_qos(), 0u);
 }
 

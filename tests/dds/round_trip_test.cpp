@@ -182,34 +182,56 @@ TEST_F(RoundTrip, TimeHealthReachesAReaderThatJoinsLate) {
   });
 }
 
-TEST_F(RoundTrip, VoPublisherWritesPosesAndStatusOnTheirTopics) {
+TEST_F(RoundTrip, VoPublisherWritesPosesTransformsAndStatusOnTheirTopics) {
   const VoPublisherConfig config{
-      private_topic("/vo/odom"), private_topic("/vo/status"), {"vo_odom", "base_link"}};
+      private_topic("/vo/odom"), private_topic("/vo/status"), private_topic("/tf"), {"vo_odom", "base_link"}};
   auto publisher = VoPublisher::create(*participant, config);
   ASSERT_TRUE(publisher) << publisher.error().message;
   const auto pose_topic = topic<OdometryMsg>("/vo/odom");
+  const auto tf_topic = topic<TfMessageMsg>("/tf");
   const auto status_topic = topic<VoStatusMsg>("/vo/status");
   auto poses = Reader<OdometryMsg>::create(*participant, pose_topic, QosProfile::kStream).value();
+  auto transforms = Reader<TfMessageMsg>::create(*participant, tf_topic, QosProfile::kStream).value();
   auto statuses = Reader<VoStatusMsg>::create(*participant, status_topic, QosProfile::kStatus).value();
   ASSERT_TRUE(poses.wait_for_writers(1, 5s));
+  ASSERT_TRUE(transforms.wait_for_writers(1, 5s));
   ASSERT_TRUE(statuses.wait_for_writers(1, 5s));
 
   VoPose pose;
   pose.stamp = hal::SystemTime{77'000'000'000};
   pose.world_from_body.translation = {4, 5, 6};
   pose.covariance[0] = 0.5;
+  pose.twist.emplace();
+  pose.twist->linear = {1.5, 0, 0};
+  pose.twist->covariance[0] = 0.25;
   ASSERT_TRUE(publisher->publish(pose));
-  ASSERT_TRUE(publisher->publish(VoStatus{pose.stamp, 100, 10, 80, VoHealth::kOk}));
+  VoStatus status{pose.stamp, 100, 10, 80, VoHealth::kOk};
+  status.prior_distrusted = true;
+  status.receive_to_pose_ns = 12'000'000;
+  ASSERT_TRUE(publisher->publish(status));
   receive_one(poses, [&](const OdometryMsg& got) {
     EXPECT_STREQ(got.header.frame_id, "vo_odom");
     EXPECT_STREQ(got.child_frame_id, "base_link");
     EXPECT_EQ(got.pose.pose.position.z, 6);
     EXPECT_EQ(got.pose.covariance[0], 0.5);
-    EXPECT_EQ(got.twist.covariance[0], -1) << "the VO gives no velocity";
+    EXPECT_EQ(got.twist.twist.linear.x, 1.5);
+    EXPECT_EQ(got.twist.covariance[0], 0.25);
+  });
+  receive_one(transforms, [&](const TfMessageMsg& got) {
+    ASSERT_EQ(got.transforms._length, 1u);
+    const TransformStampedMsg& t = got.transforms._buffer[0];
+    EXPECT_STREQ(t.header.frame_id, "vo_odom");
+    EXPECT_STREQ(t.child_frame_id, "base_link");
+    EXPECT_EQ(t.header.stamp.sec, 77);
+    EXPECT_EQ(t.transform.translation.y, 5);
+    EXPECT_EQ(t.transform.rotation.w, 1);
   });
   receive_one(statuses, [&](const VoStatusMsg& got) {
     EXPECT_EQ(got.inliers, 80u);
     EXPECT_FLOAT_EQ(got.wrong_flow_share, 0.1f);
+    EXPECT_TRUE(got.prior_distrusted);
+    EXPECT_FALSE(got.vision_only);
+    EXPECT_EQ(got.receive_to_pose_ns, 12'000'000);
   });
 }
 

@@ -231,6 +231,36 @@ TEST(ParseRig, AbsentOrMisshapenSectionIsReportedOnceNotPerKey) {
   EXPECT_THAT(message, Not(HasSubstr("can.backend")));
 }
 
+TEST(ParseRig, DdsNamesDefaultToRos2sAndAreRead) {
+  auto defaults = parse(kMinimal);
+  ASSERT_TRUE(defaults) << defaults.error().message;
+  EXPECT_TRUE(defaults->dds.publish);
+  EXPECT_EQ(defaults->dds.vo_topic, "/vo/odom");
+  EXPECT_EQ(defaults->dds.tf_topic, "/tf");
+  EXPECT_EQ(defaults->dds.odom_frame, "odom");
+  EXPECT_EQ(defaults->dds.base_frame, "base_link");
+  auto rig = parse(std::string(kMinimal) +
+                   "dds:\n  publish: false\n  vo_topic: /robot/vo/odom\n  status_topic: /robot/vo/status\n"
+                   "  tf_topic: /robot/tf\n  odom_frame: vo_odom\n  base_frame: chassis\n");
+  ASSERT_TRUE(rig) << rig.error().message;
+  EXPECT_FALSE(rig->dds.publish);
+  EXPECT_EQ(rig->dds.vo_topic, "/robot/vo/odom");
+  EXPECT_EQ(rig->dds.status_topic, "/robot/vo/status");
+  EXPECT_EQ(rig->dds.tf_topic, "/robot/tf");
+  EXPECT_EQ(rig->dds.odom_frame, "vo_odom");
+  EXPECT_EQ(rig->dds.base_frame, "chassis");
+}
+
+TEST(ParseRig, DdsRefusesRelativeTopicsAndSlashedOrEqualFrames) {
+  const std::string error = error_of(std::string(kMinimal) +
+                                     "dds:\n  vo_topic: vo/odom\n  odom_frame: /odom\n  base_frame: ''\n");
+  EXPECT_THAT(error, HasSubstr("dds.vo_topic: expected an absolute ROS 2 topic name"));
+  EXPECT_THAT(error, HasSubstr("dds.odom_frame: expected a frame id"));
+  EXPECT_THAT(error, HasSubstr("dds.base_frame: expected a frame id"));
+  EXPECT_THAT(error_of(std::string(kMinimal) + "dds:\n  base_frame: odom\n"),
+              HasSubstr("dds.base_frame: must differ from odom_frame"));
+}
+
 TEST(LoadRig, MissingFileIsAnIoError) {
   auto rig = load_rig("/nonexistent/rig.yaml");
   ASSERT_FALSE(rig);

@@ -123,6 +123,7 @@ hal::Result<RigConfig> parse_rig(std::string_view text, std::string file_name,
   detail::read_time(top.section("time"), rig.time);
   detail::read_vo(top.section("vo"), rig.vo);
   detail::read_filter(top.section("filter"), rig.filter);
+  detail::read_dds(top.section("dds"), rig.dds);
   top.finish();
   if (errors->empty()) check_combination(top, rig);
   if (!errors->empty()) return hal::make_error(hal::ErrorCode::kConfig, errors->joined());

@@ -18,5 +18,6 @@ void read_extrinsics(YamlSection section, hal::RigidTransform& vehicle_from_came
 void read_time(YamlSection section, TimeConfig& time);
 void read_vo(YamlSection section, vo::OdometryParams& params);
 void read_filter(YamlSection section, FilterConfig& filter);
+void read_dds(YamlSection section, DdsConfig& dds);
 
 }  // namespace ravon::rig::detail

@@ -14,6 +14,10 @@ void to_ros_vo_status(const VoStatus& status, const std::string& frame, VoStatus
                              ? 0.0f
                              : static_cast<float>(static_cast<double>(status.wrong_flow) / status.tracked);
   out.health = static_cast<std::uint8_t>(status.health);
+  out.vision_only = status.vision_only;
+  out.prior_distrusted = status.prior_distrusted;
+  out.camera_lost = status.camera_lost;
+  out.receive_to_pose_ns = status.receive_to_pose_ns;
 }
 
 hal::Result<VoStatus> vo_status_from_ros(const VoStatusMsg& message) {
@@ -25,8 +29,18 @@ hal::Result<VoStatus> vo_status_from_ros(const VoStatusMsg& message) {
     return hal::make_error(hal::ErrorCode::kInvalidData,
                            "ravon_msgs/VoStatus: wrong_flow or inliers exceed tracked (" +
                                std::to_string(message.tracked) + ")");
-  return VoStatus{from_ros_time(message.header.stamp), message.tracked, message.wrong_flow, message.inliers,
-                  static_cast<VoHealth>(message.health)};
+  if (message.receive_to_pose_ns < 0)
+    return hal::make_error(hal::ErrorCode::kInvalidData,
+                           "ravon_msgs/VoStatus: receive_to_pose_ns is negative");
+  return VoStatus{from_ros_time(message.header.stamp),
+                  message.tracked,
+                  message.wrong_flow,
+                  message.inliers,
+                  static_cast<VoHealth>(message.health),
+                  message.vision_only,
+                  message.prior_distrusted,
+                  message.camera_lost,
+                  message.receive_to_pose_ns};
 }
 
 void to_ros_time_health(const TimeHealth& health, TimeHealthMsg& out) {

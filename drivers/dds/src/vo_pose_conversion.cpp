@@ -48,9 +48,25 @@ void to_ros_odometry(const VoPose& pose, const FrameIds& frames, OdometryMsg& ou
   out.header.frame_id = const_cast<char*>(frames.frame.c_str());  // dds_write only reads it
   out.child_frame_id = const_cast<char*>(frames.child.c_str());
   to_ros_pose(pose, out.pose);
-  out.twist.twist = {};
-  for (double& c : out.twist.covariance) c = 0;
-  out.twist.covariance[0] = -1;
+  if (pose.twist) {
+    const auto& [linear, angular, covariance] = *pose.twist;
+    out.twist.twist.linear = {linear[0], linear[1], linear[2]};
+    out.twist.twist.angular = {angular[0], angular[1], angular[2]};
+    for (std::size_t i = 0; i < covariance.size(); ++i) out.twist.covariance[i] = covariance[i];
+  } else {
+    out.twist.twist = {};
+    for (std::size_t i = 0; i < 36; ++i) out.twist.covariance[i] = i % 7 == 0 ? kUnobservedVariance : 0;
+  }
+}
+
+void to_ros_transform(const VoPose& pose, const FrameIds& frames, TransformStampedMsg& out) {
+  out.header.stamp = to_ros_time(pose.stamp);
+  out.header.frame_id = const_cast<char*>(frames.frame.c_str());  // dds_write only reads it
+  out.child_frame_id = const_cast<char*>(frames.child.c_str());
+  const auto& t = pose.world_from_body.translation;
+  const Quaternion q = quaternion_from_rotation(pose.world_from_body.rotation);
+  out.transform.translation = {t[0], t[1], t[2]};
+  out.transform.rotation = {q.x, q.y, q.z, q.w};
 }
 
 hal::Result<VoPose> vo_pose_from_ros(const OdometryMsg& message) {

@@ -72,6 +72,16 @@ struct FilterConfig {
   vo::OdometryUncertainty odometry_uncertainty;
 };
 
+// What ravon-vo publishes over DDS (drivers/dds/README.md): ROS 2 topic names and REP 105 frame ids.
+struct DdsConfig {
+  bool publish = true;  // ravon-vo --no-publish turns it off too
+  std::string vo_topic = "/vo/odom";
+  std::string status_topic = "/vo/status";
+  std::string tf_topic = "/tf";
+  std::string odom_frame = "odom";  // the VO's world: the vehicle where the run started
+  std::string base_frame = "base_link";
+};
+
 struct RigConfig {
   std::string name;
   SourceConfig source;
@@ -86,6 +96,7 @@ struct RigConfig {
   TimeConfig time;
   vo::OdometryParams vo;
   FilterConfig filter;
+  DdsConfig dds;
 };
 
 const char* to_string(SourceKind kind);

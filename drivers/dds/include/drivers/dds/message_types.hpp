@@ -3,10 +3,12 @@
 // and Reader templates. The DDS type names are ROS 2's (e.g. "nav_msgs::msg::dds_::Odometry_").
 #include "builtin_interfaces/msg/Time.h"
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.h"
+#include "geometry_msgs/msg/TransformStamped.h"
 #include "nav_msgs/msg/Odometry.h"
 #include "ravon_msgs/msg/TimeHealth.h"
 #include "ravon_msgs/msg/VoStatus.h"
 #include "std_msgs/msg/Header.h"
+#include "tf2_msgs/msg/TFMessage.h"
 
 namespace ravon::drivers::dds {
 
@@ -17,6 +19,8 @@ using PoseWithCovarianceStampedMsg = geometry_msgs_msg_dds__PoseWithCovarianceSt
 using OdometryMsg = nav_msgs_msg_dds__Odometry_;
 using VoStatusMsg = ravon_msgs_msg_dds__VoStatus_;
 using TimeHealthMsg = ravon_msgs_msg_dds__TimeHealth_;
+using TransformStampedMsg = geometry_msgs_msg_dds__TransformStamped_;
+using TfMessageMsg = tf2_msgs_msg_dds__TFMessage_;
 
 template <typename Message>
 struct MessageDescriptor;
@@ -37,6 +41,11 @@ struct MessageDescriptor<VoStatusMsg> {
 template <>
 struct MessageDescriptor<TimeHealthMsg> {
   static constexpr const dds_topic_descriptor_t* value = &ravon_msgs_msg_dds__TimeHealth__desc;
+};
+
+template <>
+struct MessageDescriptor<TfMessageMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &tf2_msgs_msg_dds__TFMessage__desc;
 };
 
 template <typename Message>

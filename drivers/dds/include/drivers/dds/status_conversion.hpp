@@ -22,6 +22,10 @@ struct VoStatus {
   std::uint32_t wrong_flow = 0;
   std::uint32_t inliers = 0;
   VoHealth health = VoHealth::kOk;
+  bool vision_only = false;
+  bool prior_distrusted = false;
+  bool camera_lost = false;
+  std::int64_t receive_to_pose_ns = 0;
 };
 
 struct TimeHealth {

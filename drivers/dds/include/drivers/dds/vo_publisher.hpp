@@ -1,6 +1,7 @@
 #pragma once
-// Publishes the visual odometry's results: poses as nav_msgs/Odometry on /vo/odom (stream QoS) and the
-// per-frame status as ravon_msgs/VoStatus on /vo/status (status QoS). One thread at a time.
+// Publishes the visual odometry's results: poses as nav_msgs/Odometry on /vo/odom and the same pose as the
+// transform frame -> child in a tf2_msgs/TFMessage on /tf (both stream QoS), and the status as
+// ravon_msgs/VoStatus on /vo/status (status QoS). One thread at a time.
 #include <string>
 
 #include "drivers/dds/status_conversion.hpp"
@@ -13,29 +14,33 @@ namespace ravon::drivers::dds {
 struct VoPublisherConfig {
   std::string pose_topic{kVoOdometryTopic};  // ROS 2 names
   std::string status_topic{kVoStatusTopic};
-  FrameIds frames{"vo_odom", "base_link"};  // the VO's world frame and the vehicle
+  std::string tf_topic{kTfTopic};
+  FrameIds frames;  // the VO's world frame (odom) and the vehicle (base_link)
 };
 
 class VoPublisher {
  public:
   static hal::Result<VoPublisher> create(const Participant& participant, const VoPublisherConfig& config);
 
+  // The odometry, then the transform; the first failed write's error (each write blocks at most
+  // kMaxBlockingTime).
   hal::Status publish(const VoPose& pose);
   hal::Status publish(const VoStatus& status);
+  const FrameIds& frames() const { return frames_; }
 
  private:
-  VoPublisher(Topic<OdometryMsg> pose_topic, Writer<OdometryMsg> pose_writer, Topic<VoStatusMsg> status_topic,
-              Writer<VoStatusMsg> status_writer, FrameIds frames)
-      : pose_topic_(std::move(pose_topic)),
-        pose_writer_(std::move(pose_writer)),
-        status_topic_(std::move(status_topic)),
-        status_writer_(std::move(status_writer)),
-        frames_(std::move(frames)) {}
+  template <typename Message>
+  struct Channel {
+    Topic<Message> topic;
+    Writer<Message> writer;
+  };
+  VoPublisher(Channel<OdometryMsg> pose, Channel<TfMessageMsg> tf, Channel<VoStatusMsg> status,
+              FrameIds frames)
+      : pose_(std::move(pose)), tf_(std::move(tf)), status_(std::move(status)), frames_(std::move(frames)) {}
 
-  Topic<OdometryMsg> pose_topic_;
-  Writer<OdometryMsg> pose_writer_;
-  Topic<VoStatusMsg> status_topic_;
-  Writer<VoStatusMsg> status_writer_;
+  Channel<OdometryMsg> pose_;
+  Channel<TfMessageMsg> tf_;
+  Channel<VoStatusMsg> status_;
   FrameIds frames_;
 };
 
