@@ -91,7 +91,7 @@ drivers::dds::VoPose PublishedOdometry::next(const PoseRecord& record) {
           row_major(positive_definite(step_covariance / (dt_s * dt_s), drivers::dds::kMinTwistVariance));
     }
   }
-  covariance_ = positive_definite(covariance_, kMinPoseVariance);
+  covariance_ = positive_definite(covariance_, drivers::dds::kMinPoseVariance);
   out.covariance = row_major(covariance_);
   previous_pose_ = pose;
   previous_t_ns_ = record.t_ns;

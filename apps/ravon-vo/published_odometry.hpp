@@ -15,8 +15,8 @@
 // Covariance of the twist: what the pose covariance grew by beyond what the pose before carried over,
 // taken into the vehicle frame, over the interval squared. With the drift model that is exactly the
 // model's step noise.
-// Both matrices are made symmetric, and eigenvalues below kMinPoseVariance or kMinTwistVariance are raised
-// to it, so a reader always gets a positive definite matrix.
+// Both matrices are made symmetric, and eigenvalues below drivers::dds::kMinPoseVariance or
+// kMinTwistVariance are raised to it, so a reader always gets a positive definite matrix.
 #include <Eigen/Geometry>
 #include <optional>
 
@@ -35,8 +35,6 @@ struct DriftModel {
   double min_translation_variance = 1e-8;  // m^2 per frame
   double min_rotation_variance = 1e-10;    // rad^2 per frame
 };
-
-inline constexpr double kMinPoseVariance = 1e-9;  // m^2, rad^2: the first pose is exact by definition
 
 class PublishedOdometry {
  public:

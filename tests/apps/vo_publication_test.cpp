@@ -50,7 +50,7 @@ TEST(PublishedOdometry, TwoFrameEstimatorAccumulatesTheDriftModelAndGivesTheTwis
   const VoPose first = odometry.next(at(1'000'000'000, pose(0, 0, 0)));
   EXPECT_FALSE(first.twist) << "no interval yet";
   expect_positive_definite(first.covariance, "the first pose's covariance");
-  EXPECT_LE(first.covariance[0], 2 * kMinPoseVariance);
+  EXPECT_LE(first.covariance[0], 2 * drivers::dds::kMinPoseVariance);
 
   // 1 m straight ahead in 0.1 s, then 1 m more.
   const VoPose second = odometry.next(at(1'100'000'000, pose(1, 0, 0)));

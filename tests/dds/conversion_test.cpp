@@ -217,6 +217,26 @@ TEST(FiniteDifferenceTwist, ItsCovarianceIsFlooredWhereThePoseCovarianceDidNotGr
   EXPECT_FALSE(finite_difference_twist(before, after).covariance) << "no interval, no covariance";
 }
 
+// The kinematics' propagation leaves the covariance asymmetric at rounding level, and the first pose has
+// none: a ROS 2 reader gets it symmetric, with positive variances.
+TEST(OdometryConversion, ThePoseCovarianceGoesOutSymmetricWithPositiveVariances) {
+  hal::OdometrySample sample;
+  sample.stamps.system = hal::SystemTime{1};
+  sample.covariance = {0.04, 0.01 + 1e-17, 0.002, 0.01, 0.09, 0.003, 0.002 - 1e-17, 0.003, 0.0025};
+  OdometryMsg message{};
+  const FrameIds frames;
+  to_ros_odometry(sample, {}, frames, message);
+  for (std::size_t i = 0; i < 6; ++i) {
+    for (std::size_t j = 0; j < 6; ++j)
+      EXPECT_EQ(message.pose.covariance[i * 6 + j], message.pose.covariance[j * 6 + i]);
+  }
+  EXPECT_NEAR(message.pose.covariance[1], 0.01, 1e-16);
+
+  sample.covariance = {};
+  to_ros_odometry(sample, {}, frames, message);
+  for (const std::size_t k : {0, 7, 35}) EXPECT_EQ(message.pose.covariance[k], kMinPoseVariance) << k;
+}
+
 TEST(VoPoseConversion, RoundTripsAFullPoseThroughBothMessages) {
   VoPose pose;
   pose.stamp = hal::SystemTime{123'000'000'001};

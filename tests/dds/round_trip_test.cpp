@@ -239,7 +239,8 @@ hal::OdometrySample line_sample(std::uint32_t k) {
   hal::OdometrySample s;
   s.stamps.system = hal::SystemTime{1'000'000'000 + static_cast<std::int64_t>(k) * 10'000'000};
   s.pose = {0.01 * k, 0, 0};
-  s.covariance = {1e-4 * k, 0, 0, 0, 1e-5 * k, 0, 0, 0, 1e-5 * k};
+  s.covariance = {1e-4 * (k + 1), 0, 0, 0, 1e-5 * (k + 1), 0, 0, 0,
+                  1e-5 * (k + 1)};  // above kMinPoseVariance
   return s;
 }
 

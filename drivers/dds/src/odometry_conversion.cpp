@@ -1,5 +1,6 @@
 #include "drivers/dds/odometry_conversion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -16,6 +17,16 @@ constexpr std::array<std::size_t, 3> kUnobservedRos{2, 3, 4};
 // A unit quaternion about z has |x|, |y| at rounding level; more than this is a tilted pose.
 constexpr double kPlanarTolerance = 1e-6;
 constexpr double kUnitTolerance = 1e-6;
+
+std::array<double, 9> symmetric_floored(const std::array<double, 9>& c) {
+  std::array<double, 9> out = c;
+  for (std::size_t i = 0; i < 3; ++i) {
+    out[i * 4] = std::max(c[i * 4], kMinPoseVariance);
+    for (std::size_t j = i + 1; j < 3; ++j)
+      out[i * 3 + j] = out[j * 3 + i] = 0.5 * (c[i * 3 + j] + c[j * 3 + i]);
+  }
+  return out;
+}
 
 bool all_finite(const double (&values)[36]) {
   for (const double v : values) {
@@ -57,7 +68,7 @@ void to_ros_odometry(const hal::OdometrySample& sample, const PlanarTwist& twist
   const Quaternion q = quaternion_from_yaw(sample.pose.yaw);
   out.pose.pose.position = {sample.pose.x, sample.pose.y, 0};
   out.pose.pose.orientation = {q.x, q.y, q.z, q.w};
-  const std::array<double, 36> covariance = ros_covariance_from_planar(sample.covariance);
+  const std::array<double, 36> covariance = ros_covariance_from_planar(symmetric_floored(sample.covariance));
   for (std::size_t i = 0; i < covariance.size(); ++i) out.pose.covariance[i] = covariance[i];
 
   out.twist.twist.linear = {twist.forward_mps, twist.left_mps, 0};

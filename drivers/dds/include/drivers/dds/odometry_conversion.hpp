@@ -8,7 +8,9 @@
 // - Pose: the SE(2) pose in the plane z = 0; the orientation is the quaternion of the yaw.
 // - Covariance: ROS 2 orders the 6x6 as (x, y, z, rot x, rot y, rot z), row-major; (x, y, yaw) fills rows
 //   and columns 0, 1 and 5. z, roll and pitch are not measured: their variance is kUnobservedVariance and
-//   their correlations 0.
+//   their correlations 0. The (x, y, yaw) block goes out exactly symmetric (the kinematics' propagation
+//   leaves it asymmetric at rounding level) with its variances at least kMinPoseVariance (the first pose's
+//   is zero), since a ROS 2 filter refuses or divides by what is not symmetric positive.
 // - Twist: in the child frame, the finite difference to the sample before (OdometryPublisher). Its
 //   covariance (forward, left, yaw rate) fills rows and columns 0, 1 and 5 like the pose's; linear z and
 //   the roll and pitch rates get kUnobservedVariance. A twist without one (the first sample) has
@@ -27,6 +29,7 @@
 namespace ravon::drivers::dds {
 
 inline constexpr double kUnobservedVariance = 1e6;  // m^2 or rad^2: "not measured"
+inline constexpr double kMinPoseVariance = 1e-9;    // m^2 or rad^2: a pose exact by definition
 
 struct FrameIds {
   std::string frame = "odom";
