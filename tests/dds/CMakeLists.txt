@@ -17,3 +17,4 @@ add_dependencies(dds_remote_odometry_vo_tests ravon-odom-node)
 
 # Every writer against a ROS 2 default reader and a SensorDataQoS one, and a reliable reader that stalls.
 ravon_add_test(dds_qos_tests SOURCES qos_test.cpp LINKS ravon::dds LABELS threaded)
+add_subdirectory(ros2_reader)
