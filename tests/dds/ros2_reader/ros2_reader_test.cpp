@@ -237,7 +237,11 @@ double percentile_ms(std::vector<std::int64_t> ns, double p) {
   return static_cast<double>(ns[std::max<std::size_t>(rank, 1) - 1]) * 1e-6;
 }
 
-TEST(Ros2Reader, ReadsVoOdomTfAndOdomFromRealRuns) {
+// The estimator of the ravon-vo run: the two-frame one's covariance is the accumulated drift model's, the
+// window's its own.
+class Ros2Reader : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Ros2Reader, ReadsVoOdomTfAndOdomFromRealRuns) {
   // As tests/dds/loopback.hpp does for every DDS test: the repository's loopback configuration.
   setenv("CYCLONEDDS_URI", "file://" RAVON_SOURCE_DIR "/drivers/dds/config/loopback.xml", 1);
   const fs::path out = fs::temp_directory_path() / ("ravon_ros2_reader_" + std::to_string(getpid()));
@@ -380,5 +384,11 @@ TEST(Ros2Reader, ReadsVoOdomTfAndOdomFromRealRuns) {
   }
   fs::remove_all(out);
 }
+
+INSTANTIATE_TEST_SUITE_P(Estimators, Ros2Reader, ::testing::Values("two-frame", "window"),
+                         [](const ::testing::TestParamInfo<std::string>& estimator) {
+                           return estimator.param == "window" ? std::string("Window")
+                                                              : std::string("TwoFrame");
+                         });
 
 }  // namespace
