@@ -40,12 +40,13 @@ hal::Result<StampedTrajectory> read_trajectory(const std::filesystem::path& file
 }
 
 hal::Result<TrajectoryWriter> TrajectoryWriter::open(const std::filesystem::path& file,
-                                                     TrajectoryFormat format) {
+                                                     TrajectoryFormat format, std::string_view header) {
   TrajectoryWriter writer;
   writer.file_ = file;
   writer.format_ = format;
   writer.out_.open(file);
   if (!writer.out_) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot open for writing");
+  if (format == TrajectoryFormat::kTum) writer.out_ << header;
   return writer;
 }
 

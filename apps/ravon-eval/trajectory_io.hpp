@@ -25,7 +25,9 @@ enum class TrajectoryFormat { kTum, kKitti };
 // Writes poses to a trajectory file as they come: a long run keeps none of them in memory.
 class TrajectoryWriter {
  public:
-  static hal::Result<TrajectoryWriter> open(const std::filesystem::path& file, TrajectoryFormat format);
+  // `header`: comment lines ("# ...\n") written first, TUM only (a KITTI pose file has no comments).
+  static hal::Result<TrajectoryWriter> open(const std::filesystem::path& file, TrajectoryFormat format,
+                                            std::string_view header = {});
   void append(std::int64_t t_ns, const Eigen::Isometry3d& pose);  // t_ns is not written to KITTI files
   // Flushes and closes; the error names the file.
   hal::Status close();

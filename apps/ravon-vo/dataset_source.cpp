@@ -3,14 +3,21 @@
 #include "frame_source.hpp"
 #include "mocks/dataset/image_files.hpp"
 #include "mocks/dataset/stereo_dataset.hpp"
+#include "mocks/recording/recording_reader.hpp"
 #include "vo/hal_transform.hpp"
 
 namespace ravon::apps {
 namespace {
 
+// A KITTI or ASL folder, or a ravon recording. A recording's pairs carry the device and host stamps the
+// cameras gave (cam0/stamps.csv), and are mapped onto system time as the live run mapped them.
 class DatasetSource : public FrameSource {
  public:
-  explicit DatasetSource(mocks::dataset::StereoDataset dataset) : dataset_(std::move(dataset)) {}
+  DatasetSource(mocks::dataset::StereoDataset dataset, bool recorded_stamps)
+      : dataset_(std::move(dataset)), recorded_stamps_(recorded_stamps) {}
+  SourceClock clock() const override {
+    return recorded_stamps_ ? SourceClock::kSimulated : SourceClock::kDataset;
+  }
   const hal::StereoCalibration& calibration() const override { return dataset_.calibration; }
   TruthFrame truth_frame() const override {
     return dataset_.ground_truth_frame == mocks::dataset::GroundTruthFrame::kLeftCamera
@@ -26,8 +33,10 @@ class DatasetSource : public FrameSource {
     const int w = dataset_.calibration.left.width, h = dataset_.calibration.left.height;
     SourceFrame frame;
     frame.stereo.sequence = pair.sequence;
-    frame.t_ns = pair.left_stamps.device.ticks > 0 ? static_cast<std::int64_t>(pair.left_stamps.device.ticks)
-                                                   : pair.left_stamps.host_arrival.ns;
+    // A recording's unreadable pair goes on at its arrival on the system clock; the others are mapped.
+    frame.t_ns = !recorded_stamps_ && pair.left_stamps.device.ticks > 0
+                     ? static_cast<std::int64_t>(pair.left_stamps.device.ticks)
+                     : pair.left_stamps.host_arrival.ns;
     auto left = left_reader_.read(pair.left_file, w, h);
     if (!left) {
       frame.unreadable = left.error().message;
@@ -58,6 +67,7 @@ class DatasetSource : public FrameSource {
   }
 
   mocks::dataset::StereoDataset dataset_;
+  bool recorded_stamps_ = false;
   mocks::dataset::ImageFileReader left_reader_, right_reader_;
   std::size_t next_ = 0;
   std::size_t truth_index_ = 0;
@@ -66,9 +76,12 @@ class DatasetSource : public FrameSource {
 }  // namespace
 
 hal::Result<std::unique_ptr<FrameSource>> open_dataset(const std::filesystem::path& folder) {
-  auto dataset = mocks::dataset::load_stereo_dataset(folder);
+  auto dataset = mocks::recording::load_stereo_source(folder);
   if (!dataset) return tl::unexpected(dataset.error());
-  return std::make_unique<DatasetSource>(std::move(*dataset));
+  const auto recording = mocks::recording::RecordingReader::open(folder);
+  const bool recorded_stamps =
+      recording && std::filesystem::exists(recording->root() / "cam0" / "stamps.csv");
+  return std::make_unique<DatasetSource>(std::move(*dataset), recorded_stamps);
 }
 
 }  // namespace ravon::apps

@@ -37,7 +37,9 @@ int main(int argc, char** argv) {
                      "KITTI sequence folder (image_0, image_1, calib.txt, times.txt; ground truth from "
                      "../../poses/NN.txt when present)")
           ->check(CLI::ExistingDirectory);
-  auto* asl = app.add_option("--asl", asl_dir, "ASL/EuRoC folder (mav0/cam0, mav0/cam1, ...)")
+  auto* asl = app.add_option("--asl", asl_dir,
+                             "ASL/EuRoC folder (mav0/cam0, mav0/cam1, ...); a ravon-record recording replays "
+                             "with its rig.yaml: its CAN odometry, extrinsics and settings")
                   ->check(CLI::ExistingDirectory);
   auto* sim = app.add_option("--sim", sim_scenario, "simulated scenario: track20, loop, stop, slip")
                   ->expected(0, 1)
@@ -47,8 +49,10 @@ int main(int argc, char** argv) {
   asl->excludes(sim);
   app.add_option("--disturbers", disturbers, "simulator: share of the image covered by disturbers (0..1)")
       ->capture_default_str();
-  app.add_option("--output", output_dir,
-                 "folder for trajectory.tum, trajectory.kitti, wheels.tum, frames.csv, top_view.png")
+  app.add_option(
+         "--output", output_dir,
+         "folder for trajectory.tum, trajectory_<frame>.kitti, wheels.tum, frames.csv, top_view.png (the "
+         "TUM files say their frame in their header)")
       ->capture_default_str();
   app.add_option("--overlay", overlay_dir,
                  "write each frame's flow overlay (kept blue, rejected yellow) here");
@@ -90,7 +94,12 @@ int main(int argc, char** argv) {
   } else if (!kitti_dir.empty()) {
     rig = apps::dataset_rig(rig::SourceKind::kKitti, kitti_dir);
   } else if (!asl_dir.empty()) {
-    rig = apps::dataset_rig(rig::SourceKind::kAsl, asl_dir);
+    auto recorded = apps::asl_rig(asl_dir);
+    if (!recorded) {
+      spdlog::error("{}", recorded.error().message);
+      return 1;
+    }
+    rig = std::move(*recorded);
   } else {
     mocks::sim::SimConfig world;
     auto scenario = mocks::sim::scenario_from_name(sim_scenario.empty() ? "track20" : sim_scenario);

@@ -44,6 +44,21 @@ std::int64_t steady_ns() {
 
 constexpr const char* kWindow = "ravon-vo";
 
+// What the trajectory files hold, in their headers (TUM) and names (KITTI, which has no comments).
+const char* frame_name(TruthFrame frame) {
+  return frame == TruthFrame::kLeftCamera ? "left_camera" : "vehicle";
+}
+
+std::string tum_header(const char* what, TruthFrame frame) {
+  const char* axes =
+      frame == TruthFrame::kLeftCamera
+          ? "world_from_left_camera, the rectified left camera's axes (x right, y down, z forward); "
+            "world: that camera at the first frame"
+          : "world_from_vehicle, the vehicle's axes (x forward, y left, z up); world: the vehicle at "
+            "the first frame";
+  return std::string("# ") + what + ": " + axes + "\n# timestamp[s] tx ty tz qx qy qz qw\n";
+}
+
 }  // namespace
 
 hal::Result<std::unique_ptr<Outputs>> Outputs::open(const OutputOptions& options,
@@ -61,14 +76,17 @@ hal::Result<std::unique_ptr<Outputs>> Outputs::open(const OutputOptions& options
   }
   auto log = FrameLog::open(options.folder / "frames.csv");
   if (!log) return tl::unexpected(log.error());
-  auto tum = eval::TrajectoryWriter::open(options.folder / "trajectory.tum", eval::TrajectoryFormat::kTum);
+  auto tum = eval::TrajectoryWriter::open(options.folder / "trajectory.tum", eval::TrajectoryFormat::kTum,
+                                          tum_header("ravon-vo trajectory", options.truth_frame));
   if (!tum) return tl::unexpected(tum.error());
-  auto kitti =
-      eval::TrajectoryWriter::open(options.folder / "trajectory.kitti", eval::TrajectoryFormat::kKitti);
+  auto kitti = eval::TrajectoryWriter::open(
+      options.folder / (std::string("trajectory_") + frame_name(options.truth_frame) + ".kitti"),
+      eval::TrajectoryFormat::kKitti);
   if (!kitti) return tl::unexpected(kitti.error());
   TrajectoryFiles files{std::move(*tum), std::move(*kitti), std::nullopt, std::nullopt};
   if (options.odometry) {
-    auto wheels = eval::TrajectoryWriter::open(options.folder / "wheels.tum", eval::TrajectoryFormat::kTum);
+    auto wheels = eval::TrajectoryWriter::open(options.folder / "wheels.tum", eval::TrajectoryFormat::kTum,
+                                               tum_header("wheel odometry", options.truth_frame));
     if (!wheels) return tl::unexpected(wheels.error());
     files.wheels = std::move(*wheels);
   }
@@ -246,7 +264,8 @@ bool Outputs::finish(const RunSummary& summary) {
         !plot) {
       spdlog::warn("{}", plot.error().message);
     }
-    (void)eval::write_kitti(out / "groundtruth.kitti", truth_);
+    (void)eval::write_kitti(out / (std::string("groundtruth_") + frame_name(options_.truth_frame) + ".kitti"),
+                            truth_);
   } else {
     std::printf("no ground truth: no metrics\n");
     // A live run: the estimate against the wheel odometry, or alone.

@@ -62,6 +62,21 @@ rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& fo
   return rig;
 }
 
+hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder) {
+  const std::filesystem::path rig_file = folder / "rig.yaml";
+  if (!std::filesystem::exists(rig_file)) return dataset_rig(rig::SourceKind::kAsl, folder);
+  auto rig = rig::load_rig(rig_file);
+  if (!rig) return tl::unexpected(rig.error());
+  rig->source = {rig::SourceKind::kRecording, {}, folder};
+  rig->cameras.reset();
+  rig->calibration.reset();  // the recording's sensor.yaml is the calibration the run used
+  if (rig->can.backend != rig::CanBackend::kNone) {
+    rig->can.backend = rig::CanBackend::kMock;
+    rig->can.replay.reset();  // the recording's own can0
+  }
+  return rig;
+}
+
 hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::string>& dds_odometry_topic) {
   Setup setup;
   RunOptions& options = setup.options;

@@ -32,6 +32,10 @@ struct Setup {
 rig::RigConfig simulated_rig(const mocks::sim::SimConfig& sim);
 // A KITTI or ASL folder, vision only.
 rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder);
+// An ASL folder; a ravon recording (one with the rig.yaml that ravon-record copies) replays as its live
+// run had it: the recording is the source, the recorded can0 its odometry (when the rig had CAN), and the
+// rig's extrinsics, wheels, time, VO, filter and DDS settings hold. Other folders: dataset_rig.
+hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder);
 
 // Opens the source and starts the odometry feed: from the rig's CAN side, or, when `dds_odometry_topic`
 // is given, from that ROS 2 odometry topic over DDS (another computer's ravon-odom-node) instead.

@@ -259,7 +259,10 @@ hal::Status RecordingWriter::write_ground_truth(const hal::StampedPose& pose) {
   const fs::path folder = root_ / "state_groundtruth_estimate0";
   if (auto status = open_csv(groundtruth_csv_, folder / "data.csv", kGroundTruthHeader); !status)
     return status;
-  if (auto status = open_csv(groundtruth_tum_, folder / "groundtruth_tum.txt", kTumHeader); !status)
+  static const std::string tum_header =
+      "# ground truth: world_from_body, the body frame of cam0/sensor.yaml's T_BS\n" +
+      std::string(kTumHeader);
+  if (auto status = open_csv(groundtruth_tum_, folder / "groundtruth_tum.txt", tum_header); !status)
     return status;
   row_.clear();
   format_groundtruth_row(pose, row_);

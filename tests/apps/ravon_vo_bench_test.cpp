@@ -96,6 +96,7 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
   std::vector<bool> with_odometry, distrusted;
   std::vector<Eigen::Isometry3d> estimate;
   std::size_t camera_lost_rows = 0;
+  while (tum.peek() == '#') std::getline(tum, pose_line);  // trajectory.tum's header: its frame, its columns
   while (std::getline(csv, row) && std::getline(tum, pose_line)) {
     // A loaded machine can starve the receiver past its frame timeout: that row is the honest report of
     // it, an odometry-only pose at the time the loss was seen, and belongs to no simulated frame.

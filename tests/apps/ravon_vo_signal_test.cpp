@@ -51,14 +51,16 @@ TEST_P(Stopped, RavonVoFlushesEveryFileCompletely) {
 
   const std::vector<std::string> csv = lines_of(out / "frames.csv");
   const std::vector<std::string> tum = lines_of(out / "trajectory.tum");
-  const std::vector<std::string> kitti = lines_of(out / "trajectory.kitti");
+  const std::vector<std::string> kitti = lines_of(out / "trajectory_vehicle.kitti");
   const std::vector<std::string> wheels = lines_of(out / "wheels.tum");
   ASSERT_GE(csv.size(), 12u);
   EXPECT_LT(csv.size(), 157u) << "the run was not stopped early: the test proves nothing";
   const std::size_t frames = csv.size() - 1;  // the header
-  EXPECT_EQ(tum.size(), frames);
+  const std::size_t tum_header = 2;           // the frame, and the columns
+  EXPECT_EQ(tum.size(), tum_header + frames);
   EXPECT_EQ(kitti.size(), frames);
-  EXPECT_GE(wheels.size() + 1, frames) << "the wheel trajectory leaves out only the frames without a delta";
+  EXPECT_GE(wheels.size() + 1, tum_header + frames)
+      << "the wheel trajectory leaves out only the frames without a delta";
   const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
   EXPECT_EQ(columns(csv.back()), columns(csv.front())) << "the last CSV row is cut: " << csv.back();
   std::ifstream raw(out / "frames.csv", std::ios::binary);

@@ -187,6 +187,9 @@ hal::Result<RecordSources> open_rig_sources(const rig::RigConfig& rig, const fs:
   } else if (rig.source.kind == rig::SourceKind::kGige) {
     return hal::make_error(hal::ErrorCode::kConfig, rig_file.string() + ": gige cameras need a calibration");
   }
+  // The recording's sensor.yaml T_BS is then the vehicle's, as ASL readers expect it, not the calibration
+  // file's body frame (identity for an OpenCV stereo calibration).
+  if (rig.vehicle_from_camera) sources.calibration.body_from_left = *rig.vehicle_from_camera;
   if (!mock_sim_dsp) {
     auto bus = open_can_bus(rig.can);
     if (!bus) return tl::unexpected(bus.error());

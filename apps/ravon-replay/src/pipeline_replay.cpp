@@ -129,7 +129,10 @@ hal::Result<PipelineResult> replay_pipeline(const fs::path& recording, const Pip
 
 hal::Status write_trajectories(const PipelineResult& result, const fs::path& folder) {
   if (auto status = mocks::recording::create_folders(folder); !status) return status;
-  std::string text(mocks::recording::kTumHeader);
+  std::string text(
+      "# ravon-replay VO: world_from_left_camera, the rectified left camera's axes (x right, y down, z "
+      "forward); world: that camera at the first pair\n");
+  text += mocks::recording::kTumHeader;
   for (const ReplayedPose& pose : result.poses) {
     mocks::recording::format_tum_row({pose.t_ns, mocks::sim::to_rigid_transform(pose.camera_pose)}, text);
   }
@@ -139,7 +142,9 @@ hal::Status write_trajectories(const PipelineResult& result, const fs::path& fol
   if (auto status = mocks::recording::write_file_atomically(folder / "vo_tum.txt", bytes(text)); !status)
     return status;
   if (result.wheel_odometry.empty()) return {};
-  text = mocks::recording::kTumHeader;
+  text =
+      "# wheel odometry: odom_from_vehicle, the vehicle's axes (x forward, y left, z up), planar (z = 0)\n";
+  text += mocks::recording::kTumHeader;
   for (const hal::OdometrySample& sample : result.wheel_odometry) {
     mocks::recording::format_tum_row(planar(sample), text);
   }

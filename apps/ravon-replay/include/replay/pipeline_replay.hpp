@@ -48,7 +48,8 @@ hal::Result<PipelineResult> replay_pipeline(const std::filesystem::path& recordi
                                             const PipelineOptions& options,
                                             const std::atomic<bool>* stop = nullptr);
 
-// vo_tum.txt (the left camera's poses) and, when there is wheel odometry, wheel_tum.txt (planar, z = 0).
+// vo_tum.txt (the left camera's poses, camera axes) and, when there is wheel odometry, wheel_tum.txt (the
+// vehicle's, planar, z = 0); each says its frame in its header.
 hal::Status write_trajectories(const PipelineResult& result, const std::filesystem::path& folder);
 
 }  // namespace ravon::replay

@@ -1,0 +1,110 @@
+// A ravon-record recording replays as its live run ran (issue 21, defect 4): ravon-vo --asl on it takes
+// the recorded CAN odometry, the rig's extrinsics and the cameras' recorded stamps, and writes the poses the
+// live run wrote, byte for byte; the recording's T_BS is the rig's vehicle_from_camera; every trajectory
+// file says its frame.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mocks/recording/recording_reader.hpp"
+#include "rig/rig_config.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string text_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int run(const std::vector<std::string>& arguments, const fs::path& log) {
+  const pid_t child = fork();
+  if (child == 0) {
+    std::vector<char*> argv;
+    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
+
+TEST(RavonVoRecordingReplay, ARecordingReplaysWithItsOdometryExtrinsicsAndAxesAsTheLiveRun) {
+  const fs::path out = fs::temp_directory_path() / ("ravon_vo_replay_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  // The simulated rig, with extrinsics of its own: a recording that lost them would replay in other axes.
+  const std::string rig_text = text_of(RAVON_SOURCE_DIR "/apps/rig/examples/sim.yaml") +
+                               "\nextrinsics:\n  vehicle_from_camera:\n    translation_m: [0.4, -0.1, 1.2]\n"
+                               "    pitch_deg: 4\n    yaw_deg: 2\n";
+  { std::ofstream(out / "rig.yaml") << rig_text; }
+  const fs::path recording = out / "recording";
+  ASSERT_EQ(run({RAVON_RECORD_BINARY, "--config", (out / "rig.yaml").string(), "--max-pairs", "25", "-o",
+                 recording.string()},
+                out / "record.log"),
+            0)
+      << text_of(out / "record.log");
+  ASSERT_EQ(run({RAVON_VO_BINARY, "--config", (out / "rig.yaml").string(), "--max-frames", "25",
+                 "--no-display", "--no-publish", "--output", (out / "live").string()},
+                out / "live.log"),
+            0)
+      << text_of(out / "live.log");
+  ASSERT_EQ(run({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display", "--no-publish", "--output",
+                 (out / "replay").string()},
+                out / "replay.log"),
+            0)
+      << text_of(out / "replay.log");
+
+  const std::string replay_log = text_of(out / "replay.log");
+  EXPECT_EQ(replay_log.find("odometry none"), std::string::npos) << replay_log;
+  EXPECT_NE(replay_log.find("vision only 0,"), std::string::npos)
+      << "every frame after the first had a prior";
+
+  const std::string live_tum = text_of(out / "live" / "trajectory.tum");
+  const std::string replay_tum = text_of(out / "replay" / "trajectory.tum");
+  ASSERT_GT(std::count(live_tum.begin(), live_tum.end(), '\n'), 25);
+  EXPECT_EQ(replay_tum, live_tum) << "the replayed poses and stamps are the live run's";
+  EXPECT_EQ(text_of(out / "replay" / "wheels.tum"), text_of(out / "live" / "wheels.tum"));
+  EXPECT_EQ(text_of(out / "replay" / "trajectory_vehicle.kitti"),
+            text_of(out / "live" / "trajectory_vehicle.kitti"));
+
+  // Every trajectory file says its frame: the TUM ones in their header, the KITTI one in its name.
+  EXPECT_NE(first_line(replay_tum).find("# ravon-vo trajectory: world_from_vehicle"), std::string::npos)
+      << first_line(replay_tum);
+  const std::string wheels = text_of(out / "replay" / "wheels.tum");
+  EXPECT_NE(first_line(wheels).find("# wheel odometry: world_from_vehicle"), std::string::npos)
+      << first_line(wheels);
+
+  // The recording's sensor.yaml holds the rig's extrinsics as T_BS, so that an ASL reader without the rig
+  // file gets the vehicle's axes too.
+  const auto rig = ravon::rig::parse_rig(rig_text, "rig.yaml", out);
+  ASSERT_TRUE(rig && rig->vehicle_from_camera) << (rig ? "no extrinsics" : rig.error().message);
+  const auto reader = ravon::mocks::recording::RecordingReader::open(recording);
+  ASSERT_TRUE(reader) << reader.error().message;
+  const auto stereo = reader->stereo();
+  ASSERT_TRUE(stereo) << stereo.error().message;
+  const ravon::hal::RigidTransform& t_bs = stereo->calibration.body_from_left;
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(t_bs.translation[i], rig->vehicle_from_camera->translation[i], 1e-12) << i;
+  for (std::size_t i = 0; i < 9; ++i)
+    EXPECT_NEAR(t_bs.rotation[i], rig->vehicle_from_camera->rotation[i], 1e-12) << i;
+  fs::remove_all(out);
+}
+
+}  // namespace
