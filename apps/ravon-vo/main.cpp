@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <opencv2/core/utility.hpp>
@@ -14,6 +15,7 @@
 #include "outputs.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "rig_setup.hpp"
+#include "vo_publication.hpp"
 
 int main(int argc, char** argv) {
   using namespace ravon;
@@ -25,7 +27,7 @@ int main(int argc, char** argv) {
   double disturbers = 0;
   int threads = 1;
   std::size_t max_frames = 0, queue_capacity = 4;
-  bool no_display = false;
+  bool no_display = false, no_publish = false;
   std::optional<vo::Estimator> estimator;
   auto* config =
       app.add_option("--config", config_file, "rig file (apps/rig/examples/{sim,bench,vehicle}.yaml)")
@@ -35,7 +37,9 @@ int main(int argc, char** argv) {
                      "KITTI sequence folder (image_0, image_1, calib.txt, times.txt; ground truth from "
                      "../../poses/NN.txt when present)")
           ->check(CLI::ExistingDirectory);
-  auto* asl = app.add_option("--asl", asl_dir, "ASL/EuRoC folder (mav0/cam0, mav0/cam1, ...)")
+  auto* asl = app.add_option("--asl", asl_dir,
+                             "ASL/EuRoC folder (mav0/cam0, mav0/cam1, ...); a ravon-record recording replays "
+                             "with its rig.yaml: its CAN odometry, extrinsics and settings")
                   ->check(CLI::ExistingDirectory);
   auto* sim = app.add_option("--sim", sim_scenario, "simulated scenario: track20, loop, stop, slip")
                   ->expected(0, 1)
@@ -45,8 +49,10 @@ int main(int argc, char** argv) {
   asl->excludes(sim);
   app.add_option("--disturbers", disturbers, "simulator: share of the image covered by disturbers (0..1)")
       ->capture_default_str();
-  app.add_option("--output", output_dir,
-                 "folder for trajectory.tum, trajectory.kitti, wheels.tum, frames.csv, top_view.png")
+  app.add_option(
+         "--output", output_dir,
+         "folder for trajectory.tum, trajectory_<frame>.kitti, wheels.tum, frames.csv, top_view.png (the "
+         "TUM files say their frame in their header)")
       ->capture_default_str();
   app.add_option("--overlay", overlay_dir,
                  "write each frame's flow overlay (kept blue, rejected yellow) here");
@@ -68,6 +74,11 @@ int main(int argc, char** argv) {
   app.add_option("--odometry-dds", dds_odometry,
                  "take the wheel odometry from this ROS 2 topic over DDS (e.g. /odom, as ravon-odom-node "
                  "publishes it) instead of the rig's CAN side");
+  app.add_flag(
+      "--no-publish", no_publish,
+      "do not publish over DDS. By default, as a ROS 2 odometry node does, every pose goes out as "
+      "nav_msgs/Odometry on /vo/odom and as the transform odom -> base_link on /tf, and the state "
+      "as ravon_msgs/VoStatus on /vo/status (names from the rig's dds section; drivers/dds/README.md)");
   CLI11_PARSE(app, argc, argv);
   cv::setNumThreads(threads);
   pipeline::install_stop_handlers();
@@ -83,7 +94,12 @@ int main(int argc, char** argv) {
   } else if (!kitti_dir.empty()) {
     rig = apps::dataset_rig(rig::SourceKind::kKitti, kitti_dir);
   } else if (!asl_dir.empty()) {
-    rig = apps::dataset_rig(rig::SourceKind::kAsl, asl_dir);
+    auto recorded = apps::asl_rig(asl_dir);
+    if (!recorded) {
+      spdlog::error("{}", recorded.error().message);
+      return 1;
+    }
+    rig = std::move(*recorded);
   } else {
     mocks::sim::SimConfig world;
     auto scenario = mocks::sim::scenario_from_name(sim_scenario.empty() ? "track20" : sim_scenario);
@@ -128,18 +144,32 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  std::optional<apps::VoPublication> publication;
+  if (rig.dds.publish && !no_publish) {
+    auto publisher = apps::open_vo_publisher(*setup, rig.dds);
+    if (publisher) {
+      publication.emplace(std::move(*publisher), **outputs);
+      spdlog::info("publishing {}, {} ({} -> {}) and {}", rig.dds.vo_topic, rig.dds.tf_topic,
+                   rig.dds.odom_frame, rig.dds.base_frame, rig.dds.status_topic);
+    } else {
+      spdlog::warn("not publishing over DDS: {}", publisher.error().message);
+    }
+  }
+  apps::PoseSink& sink = publication ? static_cast<apps::PoseSink&>(*publication) : **outputs;
+
   apps::RunOptions& options = setup->options;
   options.queue_capacity = queue_capacity;
   options.max_frames = max_frames;
   options.overlay = !overlay_dir.empty() || display;
-  auto summary = apps::run_pipeline(frames, setup->priors ? &*setup->priors : nullptr, setup->feed.get(),
-                                    options, **outputs);
+  auto summary =
+      apps::run_pipeline(frames, setup->priors ? &*setup->priors : nullptr, setup->feed.get(), options, sink);
   if (setup->feed) setup->feed->stop();
   if (!summary) {
     spdlog::error("{}", summary.error().message);
     return 1;
   }
   const bool written = (*outputs)->finish(*summary);
+  if (publication) std::printf("%s\n", apps::format(publication->report()).c_str());
   if (summary->error) {
     spdlog::error("{}", summary->error->message);
     return 1;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "drivers/dds/participant.hpp"
+#include "drivers/dds/vo_publisher.hpp"
 #include "frame_source.hpp"
 #include "hal/result.hpp"
 #include "odometry_input/odometry_feed.hpp"
@@ -18,7 +19,8 @@
 namespace ravon::apps {
 
 struct Setup {
-  std::optional<drivers::dds::Participant> participant;  // DDS odometry only; outlives the feed
+  // DDS odometry or publishing only; outlives the feed and the publisher.
+  std::optional<drivers::dds::Participant> participant;
   std::unique_ptr<FrameSource> frames;
   std::unique_ptr<odometry_input::OdometryFeed> feed;  // null: no odometry
   std::optional<odometry_input::PriorBuilder> priors;
@@ -30,10 +32,18 @@ struct Setup {
 rig::RigConfig simulated_rig(const mocks::sim::SimConfig& sim);
 // A KITTI or ASL folder, vision only.
 rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder);
+// An ASL folder; a ravon recording (one with the rig.yaml that ravon-record copies) replays as its live
+// run had it: the recording is the source, the recorded can0 its odometry (when the rig had CAN), and the
+// rig's extrinsics, wheels, time, VO, filter and DDS settings hold. Other folders: dataset_rig.
+hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder);
 
 // Opens the source and starts the odometry feed: from the rig's CAN side, or, when `dds_odometry_topic`
 // is given, from that ROS 2 odometry topic over DDS (another computer's ravon-odom-node) instead.
 hal::Result<Setup> open_rig(const rig::RigConfig& rig,
                             const std::optional<std::string>& dds_odometry_topic = std::nullopt);
+
+// The publisher of the rig's dds section, on the setup's participant (made here when the odometry did not
+// need one).
+hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig::DdsConfig& dds);
 
 }  // namespace ravon::apps

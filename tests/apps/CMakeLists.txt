@@ -6,6 +6,8 @@ target_compile_definitions(apps_tests PRIVATE RAVON_SIM_BINARY="$<TARGET_FILE:ra
 # and the program under SIGTERM.
 ravon_add_test(ravon_vo_pipeline_tests SOURCES ravon_vo_pipeline_test.cpp ravon_vo_faults_test.cpp
   ravon_vo_unreadable_image_test.cpp thinned_path_test.cpp LINKS ravon_vo_app LABELS threaded)
+# What goes out on /vo/odom and /vo/status, from pose records (no DDS).
+ravon_add_test(ravon_vo_publication_tests SOURCES vo_publication_test.cpp LINKS ravon_vo_app)
 ravon_add_test(ravon_vo_signal_tests SOURCES ravon_vo_signal_test.cpp LINKS ravon::hal LABELS threaded)
 add_dependencies(ravon_vo_signal_tests ravon-vo)
 target_compile_definitions(ravon_vo_signal_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
@@ -19,6 +21,13 @@ target_include_directories(ravon_vo_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/te
 add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo)
 target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
+
+# A ravon-record recording replayed by ravon-vo --asl against the live run (issue 21, defect 4).
+ravon_add_test(ravon_vo_recording_replay_tests SOURCES ravon_vo_recording_replay_test.cpp
+  LINKS ravon::rig ravon::mocks_recording LABELS slow)
+add_dependencies(ravon_vo_recording_replay_tests ravon-vo ravon-record)
+target_compile_definitions(ravon_vo_recording_replay_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
+  RAVON_RECORD_BINARY="$<TARGET_FILE:ravon-record>")
 
 # ravon-vo with its odometry from ravon-odom-node over DDS on loopback, against the in-process run.
 ravon_add_test(ravon_vo_dds_odometry_tests SOURCES ravon_vo_dds_odometry_test.cpp LINKS ravon::hal
