@@ -89,6 +89,8 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
     return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
   };
   const std::size_t odometry_column = column("odometry"), distrusted_column = column("prior_distrusted");
+  const std::size_t ticks_column = column("device_ticks");
+  ASSERT_LT(ticks_column, columns.size());
   ASSERT_LT(odometry_column, columns.size());
   ASSERT_LT(distrusted_column, columns.size());
   EXPECT_LT(column("filter_overruled"), columns.size()) << header;
@@ -105,7 +107,7 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
       continue;
     }
     const std::vector<std::string> fields = split(row, ',');
-    const auto stamp = library->frame_for_stamp(std::stoull(fields.back()));
+    const auto stamp = library->frame_for_stamp(std::stoull(fields.at(ticks_column)));
     ASSERT_TRUE(stamp) << "a pose whose stamp is no simulated frame: " << row;
     const std::vector<std::string> p = split(pose_line, ' ');
     ASSERT_EQ(p.size(), 8u);
