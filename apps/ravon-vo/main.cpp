@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   double disturbers = 0;
   int threads = 1;
   std::size_t max_frames = 0, queue_capacity = 4;
-  bool no_display = false, no_publish = false;
+  bool no_display = false, no_publish = false, real_time = false;
   std::optional<vo::Estimator> estimator;
   auto* config =
       app.add_option("--config", config_file, "rig file (apps/rig/examples/{sim,bench,vehicle}.yaml)")
@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   app.add_option("--max-frames", max_frames, "stop after this many frames (0: all)");
+  app.add_flag("--real-time", real_time,
+               "play the simulated world or a dataset in real time, as a live source comes (always so with "
+               "--odometry-dds, whose odometry comes in real time)");
   std::optional<std::string> dds_odometry;
   app.add_option("--odometry-dds", dds_odometry,
                  "take the wheel odometry from this ROS 2 topic over DDS (e.g. /odom, as ravon-odom-node "
@@ -124,6 +127,8 @@ int main(int argc, char** argv) {
                dds_odometry  ? "DDS " + *dds_odometry
                : setup->feed ? rig::to_string(rig.can.backend)
                              : "none");
+  if (real_time) setup->options.real_time = !frames.live();
+  if (setup->options.real_time) spdlog::info("playing the frames in real time");
 
   const bool display = std::getenv("DISPLAY") != nullptr && !no_display;
   apps::OutputOptions output;

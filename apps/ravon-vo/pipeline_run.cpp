@@ -3,12 +3,14 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <thread>
 
 #include "pipeline/stage.hpp"
 #include "pipeline/stop_signal.hpp"
+#include "real_time_pacer.hpp"
 #include "timesync/system_clock.hpp"
 #include "timesync/system_clock_step_detector.hpp"
 #include "vo/flow_overlay.hpp"
@@ -23,6 +25,8 @@ using pipeline::Overflow;
 
 // Stamps written closer than this would print alike in frames.csv (microseconds).
 constexpr std::int64_t kStampResolutionNs = 1'000;
+// Finite sources wait this long for the odometry that covers a frame.
+constexpr std::chrono::milliseconds kFiniteOdometryWait{5000};
 
 std::int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
@@ -115,8 +119,19 @@ class Run {
     bool streaming = false;
     std::int64_t last_ns = steady_ns();
     const std::int64_t gap_ns = std::chrono::nanoseconds(options_.receive_timeout).count();
+    std::optional<RealTimePacer> pacer;
+    if (options_.real_time && !live_) {
+      pacer.emplace();
+      // Any sample at all: the odometry has begun.
+      if (feed_ != nullptr &&
+          !feed_->wait_for(hal::SystemTime{std::numeric_limits<std::int64_t>::min()}, kFiniteOdometryWait)) {
+        spdlog::warn("no odometry within {} s; playing the frames in real time from now",
+                     kFiniteOdometryWait.count() / 1000);
+      }
+    }
     while (!pipeline::stop_requested() && (options_.max_frames == 0 || index < options_.max_frames)) {
       auto frame = source_.next();
+      if (pacer && frame) pacer->wait(frame->t_ns);
       const std::int64_t now = steady_ns();
       Item item;
       item.ingest_ns = now;
@@ -209,8 +224,7 @@ class Run {
   void pair() {
     pipeline::run_transform(mapped_, paired_, [&](Item& item) -> std::optional<Item> {
       if (priors_ != nullptr && feed_ != nullptr) {
-        feed_->wait_for(hal::SystemTime{item.t_ns},
-                        live_ ? options_.odometry_wait : std::chrono::milliseconds(5000));
+        feed_->wait_for(hal::SystemTime{item.t_ns}, live_ ? options_.odometry_wait : kFiniteOdometryWait);
       }
       return std::move(item);
     });

@@ -47,6 +47,10 @@ struct RunOptions {
   std::chrono::milliseconds track_across_gap{1000};
   // Pairing: the longest wait for the odometry covering a frame (rig time.pairing_wait_ms).
   std::chrono::milliseconds odometry_wait{50};
+  // Finite sources: play the frames in real time (RealTimePacer), from when the odometry has begun. For
+  // odometry from another process, which comes in real time: a source running ahead of it would fill the
+  // queues before the pairing and report that wait as receive-to-pose latency.
+  bool real_time = false;
   timesync::ClockMapperConfig camera_clock;
   // Followed by the camera clock mapper; null: the pipeline's own. On live sources the time stage runs a
   // SystemClockStepDetector that raises it.

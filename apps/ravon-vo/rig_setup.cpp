@@ -115,6 +115,7 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
     if (!feed) return tl::unexpected(feed.error());
     setup.feed = std::move(*feed);
     setup.priors.emplace(setup.feed.get(), setup.vehicle_from_camera, odometry_input::prior_config_of(rig));
+    options.real_time = !setup.frames->live();
     return setup;
   }
   if (rig.can.backend == rig::CanBackend::kNone) return setup;

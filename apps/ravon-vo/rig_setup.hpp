@@ -38,7 +38,8 @@ rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& fo
 hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder);
 
 // Opens the source and starts the odometry feed: from the rig's CAN side, or, when `dds_odometry_topic`
-// is given, from that ROS 2 odometry topic over DDS (another computer's ravon-odom-node) instead.
+// is given, from that ROS 2 odometry topic over DDS (another computer's ravon-odom-node) instead; a finite
+// source then plays in real time (RunOptions::real_time), as that odometry comes.
 hal::Result<Setup> open_rig(const rig::RigConfig& rig,
                             const std::optional<std::string>& dds_odometry_topic = std::nullopt);
 
