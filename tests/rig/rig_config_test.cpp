@@ -252,8 +252,8 @@ TEST(ParseRig, DdsNamesDefaultToRos2sAndAreRead) {
 }
 
 TEST(ParseRig, DdsRefusesRelativeTopicsAndSlashedOrEqualFrames) {
-  const std::string error = error_of(std::string(kMinimal) +
-                                     "dds:\n  vo_topic: vo/odom\n  odom_frame: /odom\n  base_frame: ''\n");
+  const std::string error =
+      error_of(std::string(kMinimal) + "dds:\n  vo_topic: vo/odom\n  odom_frame: /odom\n  base_frame: ''\n");
   EXPECT_THAT(error, HasSubstr("dds.vo_topic: expected an absolute ROS 2 topic name"));
   EXPECT_THAT(error, HasSubstr("dds.odom_frame: expected a frame id"));
   EXPECT_THAT(error, HasSubstr("dds.base_frame: expected a frame id"));

@@ -102,7 +102,8 @@ TEST_P(DataRegression, EurocHeadStandingStillDoesNotDrift) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Estimators, DataRegression,
-                         ::testing::Values(Estimator::kTwoFrame, Estimator::kWindow), [](const auto& param_info) {
+                         ::testing::Values(Estimator::kTwoFrame, Estimator::kWindow),
+                         [](const auto& param_info) {
                            return param_info.param == Estimator::kWindow ? "Window" : "TwoFrame";
                          });
 
