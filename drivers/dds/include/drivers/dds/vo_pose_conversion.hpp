@@ -16,17 +16,21 @@
 
 namespace ravon::drivers::dds {
 
+// Outside VoPose: clang decides whether a nested class with member initialisers is default-constructible
+// before the enclosing class is complete, and std::optional<Twist>::emplace() then does not compile.
+struct VoTwist {
+  // In the body (child) frame, as nav_msgs/Odometry wants it: m/s and rad/s.
+  std::array<double, 3> linear{}, angular{};
+  // 6x6 row-major over (linear x, y, z, angular x, y, z).
+  std::array<double, 36> covariance{};
+};
+
 struct VoPose {
+  using Twist = VoTwist;
   hal::SystemTime stamp;                // the image time
   hal::RigidTransform world_from_body;  // full 3D
   // 6x6 row-major over (x, y, z, rot x, rot y, rot z), the ROS 2 order.
   std::array<double, 36> covariance{};
-  struct Twist {
-    // In the body (child) frame, as nav_msgs/Odometry wants it: m/s and rad/s.
-    std::array<double, 3> linear{}, angular{};
-    // 6x6 row-major over (linear x, y, z, angular x, y, z).
-    std::array<double, 36> covariance{};
-  };
   std::optional<Twist> twist;
 };
 
