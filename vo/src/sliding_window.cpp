@@ -56,10 +56,10 @@ void SlidingWindow::reset(const Eigen::Isometry3d& pose, const Matrix6d& covaria
   f.id = next_frame_id_++;
   f.pose = to_window_pose(pose);
   f.covariance = covariance;
-  f.wheels.reset();
+  f.wheels = {};
   f.observations.clear();
   carrying_ = false;
-  carried_.reset();
+  carried_ = {};
 }
 
 SlidingWindow::Frame* SlidingWindow::frame_by_id(std::uint64_t id) {
@@ -71,6 +71,7 @@ SlidingWindow::Frame* SlidingWindow::frame_by_id(std::uint64_t id) {
 
 SlidingWindow::Wheels SlidingWindow::wheels_of(const MotionPrior& prior) const {
   Wheels w;
+  w.present = true;
   w.delta = prior.vehicle_delta;
   w.covariance = prior.vehicle_covariance;
   if (prior.age_s > params_.full_weight_age_s)
@@ -83,24 +84,25 @@ void SlidingWindow::begin_frame(const Eigen::Isometry3d& pose, const MotionPrior
   f.id = next_frame_id_++;
   f.pose = to_window_pose(pose);
   f.observations.clear();
-  f.wheels.reset();
+  f.wheels = {};
   f.covariance = frames_[static_cast<std::size_t>(count_ - 2)].covariance;
   const bool usable = params_.wheel_factor && wheels != nullptr && wheels->has_wheels;
   if (usable) f.wheels = wheels_of(*wheels);
   if (carrying_) {
     // The odometry from the last kept frame to the one that left, then on to this one: both or neither.
-    if (carried_ && f.wheels) {
+    if (carried_.present && f.wheels.present) {
       Wheels composed;
-      composed.delta = carried_->delta * f.wheels->delta;
-      const Matrix6d a = adjoint(f.wheels->delta.inverse());
-      composed.covariance = a * carried_->covariance * a.transpose() + f.wheels->covariance;
-      composed.weight = std::min(carried_->weight, f.wheels->weight);
+      composed.present = true;
+      composed.delta = carried_.delta * f.wheels.delta;
+      const Matrix6d a = adjoint(f.wheels.delta.inverse());
+      composed.covariance = a * carried_.covariance * a.transpose() + f.wheels.covariance;
+      composed.weight = std::min(carried_.weight, f.wheels.weight);
       f.wheels = composed;
     } else {
-      f.wheels.reset();
+      f.wheels = {};
     }
     carrying_ = false;
-    carried_.reset();
+    carried_ = {};
   }
 }
 
@@ -177,9 +179,9 @@ void SlidingWindow::add_wheel_factors(ceres::Problem& problem, WindowReport& rep
   while (wheel_.size() < frames_.size()) wheel_.emplace_back();
   for (int k = 1; k < count_; ++k) {
     Frame& f = frames_[static_cast<std::size_t>(k)];
-    if (!f.wheels) continue;
+    if (!f.wheels.present) continue;
     WheelOdometryFactor& factor = wheel_[static_cast<std::size_t>(k)];
-    factor.set(vehicle_from_camera_, f.wheels->delta, f.wheels->covariance, f.wheels->weight);
+    factor.set(vehicle_from_camera_, f.wheels.delta, f.wheels.covariance, f.wheels.weight);
     Block b;
     problem.AddResidualBlock(&factor, nullptr, frames_[static_cast<std::size_t>(k - 1)].pose.data(),
                              f.pose.data());
@@ -192,8 +194,8 @@ void SlidingWindow::add_wheel_factors(ceres::Problem& problem, WindowReport& rep
     ++report.wheel_factors;
   }
   const Frame& now = frames_[static_cast<std::size_t>(count_ - 1)];
-  report.wheel_factor = now.wheels.has_value();
-  report.wheel_weight = now.wheels ? now.wheels->weight : 0.0;
+  report.wheel_factor = now.wheels.present;
+  report.wheel_weight = now.wheels.present ? now.wheels.weight : 0.0;
 }
 
 WindowSolution SlidingWindow::solve(double disparity_offset, WindowReport& report) {
@@ -372,7 +374,7 @@ void SlidingWindow::drop_oldest() {
   std::erase_if(landmarks_, [&](const auto& entry) { return entry.second.anchor == leaving; });
   std::rotate(frames_.begin(), frames_.begin() + 1, frames_.begin() + count_);
   --count_;
-  frames_[0].wheels.reset();
+  frames_[0].wheels = {};
 }
 
 }  // namespace ravon::vo

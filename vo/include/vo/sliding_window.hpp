@@ -24,7 +24,6 @@
 #include <array>
 #include <cstdint>
 #include <deque>
-#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -72,7 +71,10 @@ class SlidingWindow {
     std::uint32_t landmark = 0;
     StereoObservation seen;
   };
+  // A plain flag rather than std::optional: GCC 12 under -fsanitize=thread takes a moved optional's payload
+  // for uninitialised when std::rotate moves the frames.
   struct Wheels {
+    bool present = false;
     Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
     Matrix6d covariance = Matrix6d::Identity();
     double weight = 1;
@@ -81,7 +83,7 @@ class SlidingWindow {
     std::uint64_t id = 0;
     WindowPose pose{};
     Matrix6d covariance = Matrix6d::Zero();  // absolute, as of the last solve
-    std::optional<Wheels> wheels;            // from the previous window frame
+    Wheels wheels;                           // from the previous window frame
     std::vector<Observation> observations;
   };
   struct Landmark {
@@ -118,7 +120,7 @@ class SlidingWindow {
   std::uint64_t next_frame_id_ = 0;
   std::uint64_t solves_ = 0;
   bool carrying_ = false;  // a frame left since the last kept one: carried_ holds its odometry
-  std::optional<Wheels> carried_;
+  Wheels carried_;
   std::unordered_map<std::uint32_t, Landmark> landmarks_;
   std::vector<Landmark*> in_problem_;
   // Reused across solves; a deque, since Ceres holds pointers to them and cost functions cannot move.
