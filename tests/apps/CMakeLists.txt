@@ -24,13 +24,13 @@ target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGE
 
 # A ravon-record recording replayed by ravon-vo --asl against the live run (issue 21, defect 4).
 ravon_add_test(ravon_vo_recording_replay_tests SOURCES ravon_vo_recording_replay_test.cpp
-  LINKS ravon::rig ravon::mocks_recording LABELS slow)
+  LINKS ravon::rig ravon::mocks_recording ravon::test_support LABELS slow)
 add_dependencies(ravon_vo_recording_replay_tests ravon-vo ravon-record)
 target_compile_definitions(ravon_vo_recording_replay_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_RECORD_BINARY="$<TARGET_FILE:ravon-record>")
 
 # ravon-vo with its odometry from ravon-odom-node over DDS on loopback, against the in-process run.
-ravon_add_test(ravon_vo_dds_odometry_tests SOURCES ravon_vo_dds_odometry_test.cpp LINKS ravon::hal
+ravon_add_test(ravon_vo_dds_odometry_tests SOURCES ravon_vo_dds_odometry_test.cpp LINKS ravon::hal ravon::test_support
   LABELS threaded slow)
 add_dependencies(ravon_vo_dds_odometry_tests ravon-vo ravon-odom-node)
 target_compile_definitions(ravon_vo_dds_odometry_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"

@@ -17,6 +17,8 @@
 #include <string_view>
 #include <vector>
 
+#include "test_support/logged_child.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,19 +37,6 @@ std::array<double, 3> position_of(const std::string& row) {
   std::array<double, 3> p{};
   in >> t >> p[0] >> p[1] >> p[2];
   return p;
-}
-
-pid_t spawn(const std::vector<std::string>& arguments, const fs::path& log) {
-  const pid_t child = fork();
-  if (child == 0) {
-    std::vector<char*> argv;
-    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return child;
 }
 
 int wait_exit(pid_t child) {
@@ -72,18 +61,19 @@ TEST(RavonVoDdsOdometry, PriorsFromAnotherProcessGiveTheInProcessTrajectory) {
   fs::create_directories(out);
   const std::string topic = "/ravon_vo_dds_test_" + std::to_string(getpid()) + "/odom";
 
-  const pid_t local =
-      spawn({RAVON_VO_BINARY, "--sim", "track20", "--no-display", "--output", (out / "local").string()},
-            out / "local.log");
+  const pid_t local = ravon::test_support::spawn_logged(
+      {RAVON_VO_BINARY, "--sim", "track20", "--no-display", "--output", (out / "local").string()},
+      out / "local.log");
   ASSERT_EQ(wait_exit(local), 0) << lines_of(out / "local.log").size() << " log lines in "
                                  << out / "local.log";
 
-  const pid_t node =
-      spawn({RAVON_ODOM_NODE_BINARY, "--source", "sim", "--scenario", "track20", "--topic", topic},
-            out / "node.log");
-  const pid_t remote = spawn({RAVON_VO_BINARY, "--sim", "track20", "--no-display", "--odometry-dds", topic,
-                              "--output", (out / "remote").string()},
-                             out / "remote.log");
+  const pid_t node = ravon::test_support::spawn_logged(
+      {RAVON_ODOM_NODE_BINARY, "--source", "sim", "--scenario", "track20", "--topic", topic},
+      out / "node.log");
+  const pid_t remote =
+      ravon::test_support::spawn_logged({RAVON_VO_BINARY, "--sim", "track20", "--no-display",
+                                         "--odometry-dds", topic, "--output", (out / "remote").string()},
+                                        out / "remote.log");
   const int remote_exit = wait_exit(remote);
   kill(node, SIGTERM);
   wait_exit(node);
@@ -122,16 +112,18 @@ TEST(RavonVoDdsOdometry, OdometryFromAnotherProcessAddsNoReceiveToPoseLatency) {
   };
 
   // The same bench with the odometry in process, played in real time too.
-  const pid_t local = spawn(with({"--real-time", "--output", (out / "local").string()}), out / "local.log");
+  const pid_t local = ravon::test_support::spawn_logged(
+      with({"--real-time", "--output", (out / "local").string()}), out / "local.log");
   ASSERT_EQ(wait_exit(local), 0) << "see " << out / "local.log";
 
   // The node starts its drive when ravon-vo subscribes: ravon-vo's frames would be ahead of it from the
   // start.
-  const pid_t node = spawn({RAVON_ODOM_NODE_BINARY, "--source", "sim", "--scenario", "track20", "--topic",
-                            topic, "--wait-for-subscriber", "10"},
-                           out / "node.log");
-  const pid_t remote =
-      spawn(with({"--odometry-dds", topic, "--output", (out / "remote").string()}), out / "remote.log");
+  const pid_t node =
+      ravon::test_support::spawn_logged({RAVON_ODOM_NODE_BINARY, "--source", "sim", "--scenario", "track20",
+                                         "--topic", topic, "--wait-for-subscriber", "10"},
+                                        out / "node.log");
+  const pid_t remote = ravon::test_support::spawn_logged(
+      with({"--odometry-dds", topic, "--output", (out / "remote").string()}), out / "remote.log");
   const int remote_exit = wait_exit(remote);
   kill(node, SIGTERM);
   wait_exit(node);

@@ -14,6 +14,7 @@
 
 #include "mocks/recording/recording_reader.hpp"
 #include "rig/rig_config.hpp"
+#include "test_support/logged_child.hpp"
 
 namespace {
 
@@ -24,21 +25,6 @@ std::string text_of(const fs::path& file) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-int run(const std::vector<std::string>& arguments, const fs::path& log) {
-  const pid_t child = fork();
-  if (child == 0) {
-    std::vector<char*> argv;
-    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
 }
 
 std::string first_line(const std::string& text) {
@@ -55,19 +41,20 @@ TEST(RavonVoRecordingReplay, ARecordingReplaysWithItsOdometryExtrinsicsAndAxesAs
                                "    pitch_deg: 4\n    yaw_deg: 2\n";
   { std::ofstream(out / "rig.yaml") << rig_text; }
   const fs::path recording = out / "recording";
-  ASSERT_EQ(run({RAVON_RECORD_BINARY, "--config", (out / "rig.yaml").string(), "--max-pairs", "25", "-o",
-                 recording.string()},
-                out / "record.log"),
+  ASSERT_EQ(ravon::test_support::run_logged({RAVON_RECORD_BINARY, "--config", (out / "rig.yaml").string(),
+                                             "--max-pairs", "25", "-o", recording.string()},
+                                            out / "record.log"),
             0)
       << text_of(out / "record.log");
-  ASSERT_EQ(run({RAVON_VO_BINARY, "--config", (out / "rig.yaml").string(), "--max-frames", "25",
+  ASSERT_EQ(ravon::test_support::run_logged(
+                {RAVON_VO_BINARY, "--config", (out / "rig.yaml").string(), "--max-frames", "25",
                  "--no-display", "--no-publish", "--output", (out / "live").string()},
                 out / "live.log"),
             0)
       << text_of(out / "live.log");
-  ASSERT_EQ(run({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display", "--no-publish", "--output",
-                 (out / "replay").string()},
-                out / "replay.log"),
+  ASSERT_EQ(ravon::test_support::run_logged({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display",
+                                             "--no-publish", "--output", (out / "replay").string()},
+                                            out / "replay.log"),
             0)
       << text_of(out / "replay.log");
 

@@ -6,6 +6,7 @@
 
 #include "vo/parallel_chunks.hpp"
 #include "vo/rigid_solver.hpp"
+#include "vo/skew.hpp"
 
 namespace ravon::vo {
 namespace {
@@ -13,12 +14,6 @@ namespace {
 using Matrix3x7 = Eigen::Matrix<double, 3, 7>;
 using Vector7d = Eigen::Matrix<double, 7, 1>;
 using Matrix7d = Eigen::Matrix<double, 7, 7>;
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 // d(u_left, v, u_right)/d(point) at a point in the camera frame.
 Eigen::Matrix3d projection_jacobian(const StereoGeometry& g, const Eigen::Vector3d& p) {

@@ -7,14 +7,10 @@
 #include <cmath>
 #include <opencv2/core/utility.hpp>
 
+#include "vo/skew.hpp"
+
 namespace ravon::vo {
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 // The adjoint of a rigid transform for (translation, rotation) perturbations.
 Matrix6d adjoint(const Eigen::Isometry3d& m) {

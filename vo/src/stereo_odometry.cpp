@@ -5,6 +5,7 @@
 
 #include "vo/hal_transform.hpp"
 #include "vo/parallel_chunks.hpp"
+#include "vo/skew.hpp"
 #include "vo/sliding_window.hpp"
 
 namespace ravon::vo {
@@ -300,11 +301,9 @@ void StereoOdometry::add_covariance(StepResult& result) const {
   // vehicle_pose = V * camera_pose * V^-1: the same perturbation seen through the extrinsics.
   const Eigen::Matrix3d& r = vehicle_from_camera_.linear();
   const Eigen::Vector3d moved = result.vehicle_pose.linear() * vehicle_from_camera_.translation();
-  Eigen::Matrix3d skew;
-  skew << 0, -moved.z(), moved.y(), moved.z(), 0, -moved.x(), -moved.y(), moved.x(), 0;
   Matrix6d j = Matrix6d::Zero();
   j.topLeftCorner<3, 3>() = r;
-  j.topRightCorner<3, 3>() = skew * r;
+  j.topRightCorner<3, 3>() = skew(moved) * r;
   j.bottomRightCorner<3, 3>() = r;
   result.vehicle_covariance = j * covariance_ * j.transpose();
 }

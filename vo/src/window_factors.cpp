@@ -3,16 +3,12 @@
 #include <ceres/jet.h>
 #include <ceres/rotation.h>
 
+#include "vo/skew.hpp"
+
 namespace ravon::vo {
 namespace {
 
 using RowJacobian3x7 = Eigen::Matrix<double, 3, 7, Eigen::RowMajor>;
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 Eigen::Matrix3d rotation_of(const double* pose) {
   return Eigen::Quaterniond(pose[6], pose[3], pose[4], pose[5]).normalized().toRotationMatrix();
