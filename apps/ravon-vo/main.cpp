@@ -14,6 +14,7 @@
 
 #include "outputs.hpp"
 #include "pipeline/stop_signal.hpp"
+#include "rig/simulated_rig.hpp"
 #include "rig_setup.hpp"
 #include "vo_publication.hpp"
 
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
     }
     world.scenario = *scenario;
     world.disturbers.coverage = disturbers;
-    rig = apps::simulated_rig(world);
+    rig = rig::simulated_rig(world);
   }
 
   if (estimator) rig.vo.estimator = *estimator;

@@ -1,7 +1,6 @@
 #include "rig_setup.hpp"
 
 #include "drivers/aravis/stereo_camera.hpp"
-#include "mocks/can/sim_wheel_geometry.hpp"
 #include "mocks/dataset/opencv_stereo_calibration.hpp"
 #include "odometry_input/rig_source.hpp"
 #include "vo/hal_transform.hpp"
@@ -41,18 +40,6 @@ hal::Result<std::unique_ptr<FrameSource>> open_frames(const rig::RigConfig& rig,
 }
 
 }  // namespace
-
-rig::RigConfig simulated_rig(const mocks::sim::SimConfig& sim) {
-  rig::RigConfig rig;
-  rig.name = "sim";
-  rig.source.kind = rig::SourceKind::kSim;
-  rig.source.sim = sim;
-  rig.can.backend = rig::CanBackend::kMock;
-  rig.wheels = mocks::can::wheel_geometry_of(sim.wheels);
-  rig.time.camera_clock.transport_latency_ns = sim.camera_clock.latency_ns;
-  rig.time.dsp_clock.transport_latency_ns = sim.wheels.latency_ns;
-  return rig;
-}
 
 rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder) {
   rig::RigConfig rig;

@@ -1,7 +1,7 @@
 #pragma once
 // From a rig configuration to what the pipeline runs: the frame source, the odometry feed and prior
 // builder (when the rig has odometry), and the pipeline's time, VO and filter settings. --sim, --kitti and
-// --asl without a rig file are rigs too (simulated_rig, dataset_rig).
+// --asl without a rig file are rigs too (rig::simulated_rig, dataset_rig).
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -28,8 +28,6 @@ struct Setup {
   RunOptions options;
 };
 
-// The built-in simulated world with its DSP on a mock bus, as apps/rig/examples/sim.yaml describes it.
-rig::RigConfig simulated_rig(const mocks::sim::SimConfig& sim);
 // A KITTI or ASL folder, vision only.
 rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder);
 // An ASL folder; a ravon recording (one with the rig.yaml that ravon-record copies) replays as its live

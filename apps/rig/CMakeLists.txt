@@ -10,7 +10,8 @@ add_library(
   src/extrinsics_section.cpp
   src/time_section.cpp
   src/vo_section.cpp
-  src/dds_section.cpp)
+  src/dds_section.cpp
+  src/simulated_rig.cpp)
 add_library(ravon::rig ALIAS ravon_rig)
 target_include_directories(ravon_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ravon_rig PUBLIC yaml-cpp ravon::hal ravon::aravis ravon::can ravon::vo ravon::timesync ravon::mocks)

@@ -9,6 +9,7 @@
 #include "pipeline/stop_signal.hpp"
 #include "pipeline_run.hpp"
 #include "ravon_vo_scripted_rig.hpp"
+#include "rig/simulated_rig.hpp"
 #include "rig_setup.hpp"
 
 namespace ravon::apps {
@@ -41,7 +42,7 @@ mocks::sim::SimConfig small_world() {
 
 std::vector<PoseRecord> run_simulation(std::size_t queue_capacity, RunSummary& summary) {
   pipeline::clear_stop_request();
-  auto setup = open_rig(simulated_rig(small_world()));
+  auto setup = open_rig(rig::simulated_rig(small_world()));
   EXPECT_TRUE(setup) << setup.error().message;
   if (!setup) return {};
   setup->options.queue_capacity = queue_capacity;

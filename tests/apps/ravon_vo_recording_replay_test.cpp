@@ -1,7 +1,8 @@
 // A ravon-record recording replays as its live run ran (issue 21, defect 4): ravon-vo --asl on it takes
 // the recorded CAN odometry, the rig's extrinsics and the cameras' recorded stamps, and writes the poses the
 // live run wrote, byte for byte; the recording's T_BS is the rig's vehicle_from_camera; every trajectory
-// file says its frame.
+// file says its frame. So does a recording of the built-in world (ravon-record --sim), which has no rig
+// file to copy.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -91,6 +92,41 @@ TEST(RavonVoRecordingReplay, ARecordingReplaysWithItsOdometryExtrinsicsAndAxesAs
     EXPECT_NEAR(t_bs.translation[i], rig->vehicle_from_camera->translation[i], 1e-12) << i;
   for (std::size_t i = 0; i < 9; ++i)
     EXPECT_NEAR(t_bs.rotation[i], rig->vehicle_from_camera->rotation[i], 1e-12) << i;
+  fs::remove_all(out);
+}
+
+TEST(RavonVoRecordingReplay, ARecordingOfTheBuiltInWorldReplaysWithItsOdometryAsRavonVoSimRuns) {
+  const fs::path out = fs::temp_directory_path() / ("ravon_vo_replay_sim_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const fs::path recording = out / "recording";
+  ASSERT_EQ(ravon::test_support::run_logged(
+                {RAVON_RECORD_BINARY, "--sim", "--scenario", "loop", "--as-fast-as-possible", "--max-pairs",
+                 "25", "-o", recording.string()},
+                out / "record.log"),
+            0)
+      << text_of(out / "record.log");
+  EXPECT_TRUE(fs::exists(recording / "rig.yaml")) << "the world's rig goes into the recording";
+  ASSERT_EQ(
+      ravon::test_support::run_logged({RAVON_VO_BINARY, "--sim", "loop", "--max-frames", "25", "--no-display",
+                                       "--no-publish", "--output", (out / "live").string()},
+                                      out / "live.log"),
+      0)
+      << text_of(out / "live.log");
+  ASSERT_EQ(ravon::test_support::run_logged({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display",
+                                             "--no-publish", "--output", (out / "replay").string()},
+                                            out / "replay.log"),
+            0)
+      << text_of(out / "replay.log");
+
+  const std::string replay_log = text_of(out / "replay.log");
+  EXPECT_EQ(replay_log.find("odometry none"), std::string::npos) << replay_log;
+  EXPECT_NE(replay_log.find("vision only 0,"), std::string::npos)
+      << "every frame after the first had a prior";
+  const std::string live_tum = text_of(out / "live" / "trajectory.tum");
+  ASSERT_GT(std::count(live_tum.begin(), live_tum.end(), '\n'), 25);
+  EXPECT_EQ(text_of(out / "replay" / "trajectory.tum"), live_tum);
+  EXPECT_EQ(text_of(out / "replay" / "wheels.tum"), text_of(out / "live" / "wheels.tum"));
   fs::remove_all(out);
 }
 

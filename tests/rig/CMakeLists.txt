@@ -1,1 +1,2 @@
-ravon_add_test(rig_tests SOURCES yaml_section_test.cpp rig_config_test.cpp rig_examples_test.cpp LINKS ravon::rig)
+ravon_add_test(rig_tests SOURCES yaml_section_test.cpp rig_config_test.cpp rig_examples_test.cpp simulated_rig_test.cpp
+               LINKS ravon::rig)

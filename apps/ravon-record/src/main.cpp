@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
       static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1U, 4U));
   auto* config_option = app.add_option("--config", config_file, "Rig file (apps/rig/README.md)");
   auto* sim_option =
-      app.add_flag("--sim", sim, "Record the built-in simulated world with its DSP on a mock bus");
+      app.add_flag("--sim", sim,
+                   "Record the built-in simulated world with its DSP on a mock bus, and its rig as rig.yaml");
   auto* synthetic_option =
       app.add_flag("--synthetic", synthetic, "Record paced synthetic Mono8 pairs (throughput check; no CAN)");
   config_option->excludes(sim_option)->excludes(synthetic_option);
@@ -146,6 +147,12 @@ int main(int argc, char** argv) {
                                  ? std::string("rig.yaml")
                                  : file.filename().string();  // where the rig.yaml copy finds it
     if (auto status = (*recorder)->copy_file(file, name); !status) {
+      spdlog::error("{}", status.error().message);
+      return 1;
+    }
+  }
+  if (!sources->rig_yaml.empty()) {
+    if (auto status = (*recorder)->write_file("rig.yaml", sources->rig_yaml); !status) {
       spdlog::error("{}", status.error().message);
       return 1;
     }

@@ -71,6 +71,11 @@ hal::Status Recorder::copy_file(const fs::path& file, const std::string& name) {
   return mocks::recording::write_file_atomically(writer_.root() / name, bytes);
 }
 
+hal::Status Recorder::write_file(const std::string& name, const std::string& text) {
+  return mocks::recording::write_file_atomically(writer_.root() / name,
+                                                 std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
 bool Recorder::offer_pair(hal::StereoFrame frame) {
   std::unique_lock lock(mutex_);
   ++report_.pairs.offered;

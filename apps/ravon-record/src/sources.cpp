@@ -18,6 +18,7 @@
 #include "mocks/recording/recording_reader.hpp"
 #include "mocks/sim/stereo_camera.hpp"
 #include "mocks/sim/world.hpp"
+#include "rig/simulated_rig.hpp"
 
 namespace ravon::record {
 namespace {
@@ -209,6 +210,7 @@ hal::Result<RecordSources> open_sim_sources(const mocks::sim::SimConfig& config,
   sources.camera = std::make_unique<mocks::sim::SimStereoCamera>(
       shared, paced ? mocks::sim::Playback::kPaced : mocks::sim::Playback::kAsFastAsRead);
   sources.description = std::string("simulated world, scenario ") + mocks::sim::to_string(config.scenario);
+  sources.rig_yaml = rig::simulated_rig_yaml(config);
   return sources;
 }
 

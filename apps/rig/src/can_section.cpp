@@ -10,11 +10,6 @@ constexpr EnumNames<CanBackend, 4> kBackends{{{"socketcan", CanBackend::kSocketC
                                               {"mock", CanBackend::kMock},
                                               {"none", CanBackend::kNone}}};
 
-constexpr EnumNames<drivers::can::SteeringMode, 3> kSteeringModes{
-    {{"skid", drivers::can::SteeringMode::kSkidSteer},
-     {"ackermann", drivers::can::SteeringMode::kAckermann},
-     {"four_wheel", drivers::can::SteeringMode::kFourWheelSteering}}};
-
 void read_bitrate(YamlSection& section, std::uint32_t& bitrate) {
   std::uint32_t read_value = 0;
   if (!section.optional("bitrate", read_value)) return;

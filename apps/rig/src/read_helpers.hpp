@@ -32,6 +32,13 @@ std::string names_of(const EnumNames<E, N>& names) {
   return all;
 }
 
+template <typename E, std::size_t N>
+const char* name_of(const EnumNames<E, N>& names, E value) {
+  for (const auto& [name, candidate] : names)
+    if (candidate == value) return name;
+  return "unknown";
+}
+
 // Reads an enum by name; returns whether one was read.
 template <typename E, std::size_t N>
 bool read_enum(YamlSection& section, const std::string& key, E& value, const EnumNames<E, N>& names,

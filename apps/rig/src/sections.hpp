@@ -3,10 +3,16 @@
 // what spans sections.
 #include <filesystem>
 
+#include "read_helpers.hpp"
 #include "rig/rig_config.hpp"
 #include "rig/yaml_section.hpp"
 
 namespace ravon::rig::detail {
+
+inline constexpr EnumNames<drivers::can::SteeringMode, 3> kSteeringModes{
+    {{"skid", drivers::can::SteeringMode::kSkidSteer},
+     {"ackermann", drivers::can::SteeringMode::kAckermann},
+     {"four_wheel", drivers::can::SteeringMode::kFourWheelSteering}}};
 
 void read_source(YamlSection section, const std::filesystem::path& base_dir, SourceConfig& source);
 void read_cameras(YamlSection section, aravis::StereoRigConfig& cameras);

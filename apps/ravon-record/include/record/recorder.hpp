@@ -77,6 +77,7 @@ class Recorder {
 
   // Copies a file (the rig configuration, its calibration) into the recording under `name`.
   hal::Status copy_file(const std::filesystem::path& file, const std::string& name);
+  hal::Status write_file(const std::string& name, const std::string& text);
 
   // Both return false when the pair or frame was refused (counted as dropped). Thread-safe.
   bool offer_pair(hal::StereoFrame frame);

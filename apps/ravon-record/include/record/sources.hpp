@@ -25,6 +25,7 @@ struct RecordSources {
   std::optional<drivers::can::WheelGeometry> wheels;
   drivers::can::DspDecoderConfig decoder;
   std::vector<std::filesystem::path> copies;  // files copied into the recording (the rig file, ...)
+  std::string rig_yaml;  // a rig file written into the recording as rig.yaml, when none is copied
   std::string description;
 };
 
@@ -34,7 +35,8 @@ hal::Result<std::unique_ptr<hal::CanBus>> open_can_bus(const rig::CanConfig& can
 // Everything a rig file describes; `rig_file` is copied into the recording as rig.yaml.
 hal::Result<RecordSources> open_rig_sources(const rig::RigConfig& rig, const std::filesystem::path& rig_file);
 
-// The simulated world in real time (paced) or as fast as it renders, with its DSP on a mock bus.
+// The simulated world in real time (paced) or as fast as it renders, with its DSP on a mock bus; its rig
+// (rig::simulated_rig_yaml) goes into the recording.
 hal::Result<RecordSources> open_sim_sources(const mocks::sim::SimConfig& config, bool paced);
 
 struct SyntheticSourceOptions {
