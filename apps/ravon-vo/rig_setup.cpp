@@ -49,6 +49,11 @@ rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& fo
   return rig;
 }
 
+std::chrono::milliseconds camera_gap_timeout(double frame_rate_hz) {
+  const double rate = frame_rate_hz > 0 ? frame_rate_hz : 10.0;
+  return std::chrono::milliseconds(static_cast<int>(2500.0 / rate));
+}
+
 hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder) {
   const std::filesystem::path rig_file = folder / "rig.yaml";
   if (!std::filesystem::exists(rig_file)) return dataset_rig(rig::SourceKind::kAsl, folder);
@@ -73,9 +78,7 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
   options.vo = rig.vo;
   options.gate = rig.filter.gate;
   if (rig.cameras) {
-    // Two frame periods without a pair is a camera gap.
-    const double rate = rig.cameras->left.frame_rate_hz.value_or(10.0);
-    options.receive_timeout = std::chrono::milliseconds(static_cast<int>(2000.0 / (rate > 0 ? rate : 10.0)));
+    options.receive_timeout = camera_gap_timeout(rig.cameras->left.frame_rate_hz.value_or(10.0));
   }
   auto frames = open_frames(rig, options.receive_timeout);
   if (!frames) return tl::unexpected(frames.error());

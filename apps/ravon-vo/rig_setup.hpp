@@ -2,6 +2,7 @@
 // From a rig configuration to what the pipeline runs: the frame source, the odometry feed and prior
 // builder (when the rig has odometry), and the pipeline's time, VO and filter settings. --sim, --kitti and
 // --asl without a rig file are rigs too (rig::simulated_rig, dataset_rig).
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -28,6 +29,10 @@ struct Setup {
   RunOptions options;
 };
 
+// How long a live pair may be late before the frames are a camera gap: two missing pairs in a row. One lost
+// pair is not one: its successor comes two periods after the last pair, and a timeout of two periods would
+// call it lost or not by the jitter.
+std::chrono::milliseconds camera_gap_timeout(double frame_rate_hz);
 // A KITTI or ASL folder, vision only.
 rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder);
 // An ASL folder; a ravon recording (one with the rig.yaml that ravon-record copies) replays as its live

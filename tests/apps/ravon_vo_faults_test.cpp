@@ -19,6 +19,7 @@
 #include "pipeline/stop_signal.hpp"
 #include "pipeline_run.hpp"
 #include "ravon_vo_scripted_rig.hpp"
+#include "rig_setup.hpp"
 #include "vo/stereo_odometry.hpp"
 
 namespace ravon::apps {
@@ -53,7 +54,8 @@ struct LiveRun {
 };
 
 // `also` gets every pose too.
-LiveRun run_live(const testing::Faults& faults, PoseSink* also = nullptr) {
+LiveRun run_live(const testing::Faults& faults, PoseSink* also = nullptr,
+                 std::chrono::milliseconds receive_timeout = 200ms) {
   pipeline::clear_stop_request();
   mocks::sim::SimConfig config;
   config.rig.width = 320;
@@ -75,11 +77,11 @@ LiveRun run_live(const testing::Faults& faults, PoseSink* also = nullptr) {
       std::make_unique<testing::ScriptedOdometry>(**world, timeline), odometry_input::FeedConfig{});
   EXPECT_TRUE(feed) << feed.error().message;
   const odometry_input::PriorBuilder priors(feed->get(), probe->vehicle_from_camera());
-  auto source = open_camera(std::move(camera), calibration, "scripted rig", 200ms);
+  auto source = open_camera(std::move(camera), calibration, "scripted rig", receive_timeout);
   RunOptions options;
   options.camera_clock.transport_latency_ns = testing::ScriptedCamera::kLatencyNs;
   options.step_signal = &step_signal;
-  options.receive_timeout = 200ms;
+  options.receive_timeout = receive_timeout;
   Collect sink(also);
   auto summary = run_pipeline(*source, &priors, feed->get(), options, sink);
   (*feed)->stop();
@@ -163,6 +165,23 @@ TEST(RavonVoFaults, BothCamerasGoneForTenSecondsTheOdometryCarriesThePoseAndTheV
   EXPECT_GT(truly.norm(), 2.0);
   EXPECT_LT((moved - truly).norm(), 0.05 * truly.norm() + 0.1);
   EXPECT_GE(after_ok, after * 9 / 10) << "the VO resumed";
+  expect_follows_truth(run, 0.05);
+}
+
+// One pair lost on the wire, and its successor a few ms late: a gap of two frame periods and a little. At
+// the rig's timeout that is no camera gap; the VO tracks across it and no pair is dropped.
+TEST(RavonVoFaults, OneLostPairWithALateSuccessorIsNoCameraGap) {
+  testing::Faults faults;
+  faults.camera_gap_from_ns = 1'950'000'000;  // the pair at 2.0 s
+  faults.camera_gap_to_ns = 2'050'000'000;
+  faults.camera_stall_from_ns = 2'050'000'000;  // the pair at 2.1 s comes 8 ms late
+  faults.camera_stall_to_ns = 2'108'000'000;
+  faults.end_ns = 4 * kSecond;
+  const LiveRun run = run_live(faults, nullptr, camera_gap_timeout(10.0));
+  ASSERT_GT(run.records.size(), 30u);
+  EXPECT_EQ(run.summary.camera_lost, 0u);
+  EXPECT_EQ(run.summary.out_of_order, 0u);
+  EXPECT_EQ(run.records.size(), run.true_ns.size()) << "every delivered pair has its pose";
   expect_follows_truth(run, 0.05);
 }
 
