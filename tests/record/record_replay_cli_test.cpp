@@ -178,20 +178,57 @@ TEST(RavonReplay, PlaysTheCanFramesOutThroughAnEmulatedSlcanAdapterWithTheirTimi
   EXPECT_NE(replay.output().find("300 of 300 frames sent"), std::string::npos) << replay.output();
 }
 
+struct TumPose {
+  double t_s = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+// A TUM file's poses, without its header lines.
+std::vector<TumPose> tum_poses(const fs::path& file) {
+  std::vector<TumPose> poses;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    double t = 0, x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 1;
+    row >> t >> x >> y >> z >> qx >> qy >> qz >> qw;
+    TumPose pose{t};
+    pose.pose.translation() = Eigen::Vector3d(x, y, z);
+    pose.pose.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
+// The simulated world's recording carries its rig (wheels), so the replay writes the wheel trajectory
+// beside the VO's, both in the vehicle's axes: over the drive they moved alike.
 TEST(RavonReplay, PlaysARecordingIntoThePipelineAndWritesTheTrajectories) {
   TempFolder temp;
   const fs::path root = temp.path() / "sim";
-  Program record({RAVON_RECORD, "--sim", "--as-fast-as-possible", "--max-pairs", "8", "-o", root.string()},
+  Program record({RAVON_RECORD, "--sim", "--as-fast-as-possible", "--max-pairs", "30", "-o", root.string()},
                  temp.path() / "record.log");
   ASSERT_EQ(record.wait(300s), 0) << record.output();
   const fs::path out = temp.path() / "out";
   Program replay({RAVON_REPLAY, root.string(), "--output", out.string()}, temp.path() / "replay.log");
   ASSERT_EQ(replay.wait(120s), 0) << replay.output();
-  EXPECT_NE(replay.output().find("replayed 8 pairs"), std::string::npos) << replay.output();
-  std::ifstream tum(out / "vo_tum.txt");
-  std::size_t rows = 0;
-  for (std::string line; std::getline(tum, line);) rows += !line.empty() && line[0] != '#' ? 1 : 0;
-  EXPECT_EQ(rows, 8u);
+  EXPECT_NE(replay.output().find("replayed 30 pairs"), std::string::npos) << replay.output();
+  const std::vector<TumPose> vo = tum_poses(out / "vo_tum.txt");
+  ASSERT_EQ(vo.size(), 30u);
+  const std::vector<TumPose> wheels = tum_poses(out / "wheel_tum.txt");
+  ASSERT_GT(wheels.size(), 30u) << "no wheel trajectory: the recording lost its rig";
+  // The recording holds the DSP's samples of the whole drive, at 100 Hz: the ones at the first and last pair.
+  const auto wheels_at = [&wheels](double t_s) {
+    return std::lower_bound(wheels.begin(), wheels.end(), t_s,
+                            [](const TumPose& p, double t) { return p.t_s < t; })
+        ->pose;
+  };
+  ASSERT_LT(vo.back().t_s, wheels.back().t_s);
+  const Eigen::Vector3d wheels_moved =
+      (wheels_at(vo.front().t_s).inverse() * wheels_at(vo.back().t_s)).translation();
+  const Eigen::Vector3d vo_moved = (vo.front().pose.inverse() * vo.back().pose).translation();
+  EXPECT_GT(wheels_moved.x(), 0.5) << "the vehicle drives forward";
+  EXPECT_LT((vo_moved - wheels_moved).norm(), 0.15 * wheels_moved.norm())
+      << "VO moved " << vo_moved.transpose() << ", the wheels " << wheels_moved.transpose();
 }
 
 // The bench as bench.yaml describes it, all from the command line: ravon-fake-stereo serving the simulated

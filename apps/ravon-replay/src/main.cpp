@@ -246,7 +246,9 @@ int main(int argc, char** argv) {
   app.add_option("--speed", speed, "Pipeline, real time: 2 plays twice as fast")->check(CLI::PositiveNumber);
   app.add_option("--config", config_file,
                  "Rig file for the wheel geometry and the VO parameters (default: the recording's rig.yaml)");
-  app.add_option("--output,-o", output, "Pipeline: folder for vo_tum.txt and wheel_tum.txt")
+  app.add_option("--output,-o", output,
+                 "Pipeline: folder for vo_tum.txt and wheel_tum.txt (both world_from_vehicle, in the "
+                 "vehicle's axes)")
       ->capture_default_str();
   app.add_flag("--bench", bench, "Play out to the bench instead of into the pipeline");
   app.add_option("--can-interface", bench_options.can_interface, "Bench: SocketCAN interface to send on");

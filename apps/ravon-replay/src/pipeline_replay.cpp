@@ -99,6 +99,8 @@ hal::Result<PipelineResult> replay_pipeline(const fs::path& recording, const Pip
   }
   if (player) player->play(std::chrono::steady_clock::now());
 
+  const Eigen::Isometry3d vehicle_from_camera = odometry_vo->vehicle_from_camera();
+  const Eigen::Isometry3d camera_from_vehicle = vehicle_from_camera.inverse();
   const auto stopped = [stop] { return stop != nullptr && stop->load(); };
   while (!stopped()) {
     auto frame = (*camera)->receive(100ms);
@@ -112,7 +114,7 @@ hal::Result<PipelineResult> replay_pipeline(const fs::path& recording, const Pip
     }
     const vo::StepResult step = odometry_vo->step(*frame);
     result.poses.push_back({mocks::recording::recording_time_ns(frame->left.stamps), frame->sequence, step.ok,
-                            step.camera_pose});
+                            step.camera_pose, vehicle_from_camera * step.camera_pose * camera_from_vehicle});
   }
   (*camera)->stop();
   if (player) {
@@ -130,11 +132,11 @@ hal::Result<PipelineResult> replay_pipeline(const fs::path& recording, const Pip
 hal::Status write_trajectories(const PipelineResult& result, const fs::path& folder) {
   if (auto status = mocks::recording::create_folders(folder); !status) return status;
   std::string text(
-      "# ravon-replay VO: world_from_left_camera, the rectified left camera's axes (x right, y down, z "
-      "forward); world: that camera at the first pair\n");
+      "# ravon-replay VO: world_from_vehicle, the vehicle's axes (x forward, y left, z up) through the "
+      "recording's T_BS; world: the vehicle at the first pair\n");
   text += mocks::recording::kTumHeader;
   for (const ReplayedPose& pose : result.poses) {
-    mocks::recording::format_tum_row({pose.t_ns, mocks::sim::to_rigid_transform(pose.camera_pose)}, text);
+    mocks::recording::format_tum_row({pose.t_ns, mocks::sim::to_rigid_transform(pose.vehicle_pose)}, text);
   }
   const auto bytes = [](const std::string& s) {
     return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());

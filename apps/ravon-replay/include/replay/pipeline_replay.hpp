@@ -32,6 +32,9 @@ struct ReplayedPose {
   std::uint64_t sequence = 0;
   bool ok = false;
   Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();  // world_from_left camera
+  // world_from_vehicle through the recording's T_BS, in the wheel odometry's axes; world: the vehicle at
+  // the first pair
+  Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();
 };
 
 struct PipelineResult {
