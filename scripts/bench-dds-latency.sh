@@ -2,7 +2,8 @@
 # Issue 21, defect 5 on the live bench: ravon-fake-stereo serves the simulated world as two GigE cameras
 # on loopback and its encoder DSP on an SLCAN pty; ravon-vo reads the cameras through Aravis. It runs the
 # bench twice, with the odometry in process (ravon-vo reads the SLCAN adapter) and over DDS from another
-# process (ravon-odom-node reads it and publishes /odom), and prints both receive-to-pose latencies.
+# process (ravon-odom-node reads it and publishes /odom), and prints both receive-to-pose latencies and
+# the receive-to-publication latency of /vo/odom.
 # Usage: scripts/bench-dds-latency.sh [BUILD_DIR (build/default)] [FRAMES (150)] [RUNS (3)]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -43,7 +44,7 @@ bench() {
   for _ in $(seq 120); do [ -e "$work/slcan" ] && break; sleep 0.5; done
   [ -e "$work/slcan" ] || { cat "$work/server.log"; exit 1; }
   local vo=("$apps/ravon-vo/ravon-vo" --config "$work/bench.yaml" --max-frames "$frames" --no-display
-    --no-publish --output "$work/out")
+    --output "$work/out")
   if [ "$mode" = dds ]; then
     "$apps/ravon-odom-node/ravon-odom-node" --source slcan --slcan-device "$work/slcan" --wheel-radius 0.32 \
       --ticks-per-revolution 2048 --wheelbase 1.6 --track 1.2 --dsp-latency-us 1500 --topic /bench/odom \
@@ -57,6 +58,7 @@ bench() {
   kill "$server"; wait "$server" || true
   rm -f "$work/slcan"
   echo "$mode: $(grep -E '^frames [0-9]' "$log" | cut -d, -f1-3); $(grep 'latency receive -> pose' "$log")"
+  echo "  /vo/odom $(grep -o 'latency receive -> published: [^,]*, p99 [^ ]* ms' "$log")"
 }
 
 for run in $(seq "$runs"); do
