@@ -16,6 +16,11 @@ function(ravon_target_defaults target)
   # header takes its optimisation options from it, so the flag on one target alone is silently dropped.
   # Vectorising reorders no arithmetic (no reductions without -ffast-math), so results stay bit-identical.
   target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)
+  # In a unity build the main file is the generated one, so GCC takes a source file's anonymous namespace
+  # for a header's and warns on every class that uses a type from it (-Wsubobject-linkage).
+  if(CMAKE_UNITY_BUILD)
+    target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
+  endif()
   if(RAVON_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -42,9 +47,11 @@ function(ravon_add_library)
   set_property(GLOBAL APPEND PROPERTY RAVON_LIBRARIES ${target})
 endfunction()
 
-# A GoogleTest binary registered with ctest: ravon_add_test(NAME SOURCES ... LINKS ... [LABELS ...]).
+# A GoogleTest binary registered with ctest: ravon_add_test(NAME SOURCES ... LINKS ... [LABELS ...] [SERIAL]).
+# The test presets run tests in parallel; SERIAL marks a binary whose tests judge real-time figures
+# (latency, throughput, microsecond scatter) that other tests' load would move: they run alone.
 function(ravon_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LINKS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LINKS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   ravon_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LINKS} GTest::gmock GTest::gtest_main)
@@ -57,11 +64,19 @@ function(ravon_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS
                        PROPERTIES ENVIRONMENT "RAVON_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
   # gtest_discover_tests passes its PROPERTIES through unquoted, so a list of labels would lose all but
-  # the first; the labels go on the discovered tests from a file ctest reads after the discovered list.
+  # the first; the labels (and RUN_SERIAL) go on the discovered tests from a file ctest reads after the
+  # discovered list.
+  set(properties "")
   if(ARG_LABELS)
+    string(APPEND properties " LABELS \"${ARG_LABELS}\"")
+  endif()
+  if(ARG_SERIAL)
+    string(APPEND properties " RUN_SERIAL TRUE")
+  endif()
+  if(properties)
     set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
     file(WRITE ${label_file}
-         "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+         "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES${properties})\nendif()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
   endif()
 endfunction()

@@ -14,7 +14,7 @@ apps=$build/apps
 export CYCLONEDDS_URI=file://$root/drivers/dds/config/loopback.xml
 work=$(mktemp -d /tmp/ravon-bench-dds-latency.XXXXXX)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
-for address in 127.0.7.1 127.0.7.2; do
+for address in 127.0.9.1 127.0.9.2; do
   ip -4 addr show dev lo | grep -q "inet $address/" || ip addr add "$address/8" dev lo
 done
 
@@ -38,7 +38,7 @@ YAML
 bench() {
   local mode=$1 log=$work/$1.log
   "$apps/ravon-fake-stereo/ravon-fake-stereo" --source sim --max-frames 156 --fps 10 --dsp-pty "$work/slcan" \
-    --left-address 127.0.7.1 --right-address 127.0.7.2 --left-serial LATENCY-L --right-serial LATENCY-R \
+    --left-address 127.0.9.1 --right-address 127.0.9.2 --left-serial LATENCY-L --right-serial LATENCY-R \
     >"$work/server.log" 2>&1 &
   local server=$!
   for _ in $(seq 120); do [ -e "$work/slcan" ] && break; sleep 0.5; done

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -9,8 +10,6 @@
 
 namespace ravon::kitti_filter {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 tl::unexpected<hal::Error> invalid(const std::string& message) {
   return hal::make_error(hal::ErrorCode::kConfig, "derived odometry: " + message);
@@ -41,7 +40,7 @@ hal::Pose2 planar(const Eigen::Isometry3d& m) {
 hal::Pose2 relative(const hal::Pose2& p, const hal::Pose2& q) {
   const double c = std::cos(p.yaw), s = std::sin(p.yaw);
   return {c * (q.x - p.x) + s * (q.y - p.y), -s * (q.x - p.x) + c * (q.y - p.y),
-          std::remainder(q.yaw - p.yaw, 2 * kPi)};
+          std::remainder(q.yaw - p.yaw, 2 * std::numbers::pi)};
 }
 
 double quantise(double distance_m, double tick_m) {

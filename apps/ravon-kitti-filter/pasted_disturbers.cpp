@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
@@ -9,7 +10,6 @@
 namespace ravon::kitti_filter {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kCoverageGrid = 4;  // the size search counts coverage on every 4th pixel
 
 // What the seed decides about one patch, independent of its size.
@@ -136,7 +136,7 @@ hal::Result<PastedDisturbers> PastedDisturbers::create(const PasteOptions& optio
     d.x_share = uniform(0, 1);
     d.y_share = uniform(0, 1);
     const double speed = uniform(options.min_speed_px, options.max_speed_px);
-    const double heading = uniform(0, 2 * kPi);
+    const double heading = uniform(0, 2 * std::numbers::pi);
     d.vx = speed * std::cos(heading);
     d.vy = speed * std::sin(heading);
     d.disparity = fx * baseline_m / uniform(options.min_depth_m, options.max_depth_m);

@@ -36,12 +36,6 @@ void progress(std::size_t done, std::size_t total, double last_ms) {
   std::fflush(stderr);
 }
 
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 constexpr const char* kWindow = "ravon-vo";
 
 // What the trajectory files hold, in their headers (TUM) and names (KITTI, which has no comments).

@@ -17,9 +17,14 @@
 #include "vo/stereo_odometry.hpp"
 
 namespace ravon::apps {
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using pipeline::BoundedQueue;
 using pipeline::Overflow;
 
@@ -27,10 +32,6 @@ using pipeline::Overflow;
 constexpr std::int64_t kStampResolutionNs = 1'000;
 // Finite sources wait this long for the odometry that covers a frame.
 constexpr std::chrono::milliseconds kFiniteOdometryWait{5000};
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
-}
 
 // One frame (or camera-gap placeholder) on its way through the stages.
 struct Item {

@@ -66,6 +66,9 @@ struct RunOptions {
 };
 
 // One pose, as the output stage sees it.
+// The pipeline's clock for ingest times and latencies: the steady clock, in ns.
+std::int64_t steady_ns();
+
 struct PoseRecord {
   std::uint64_t index = 0;          // frames and placeholders in source order
   std::int64_t t_ns = 0;            // the exposure on system time (datasets: their stamp)

@@ -1,47 +1,17 @@
 #include "mocks/dataset/image_files.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <system_error>
 
+#include "read_whole_file.hpp"
+
 namespace ravon::mocks::dataset {
-namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* file) const { std::fclose(file); }
-};
-
-hal::Status read_bytes(const std::filesystem::path& file, std::vector<std::uint8_t>& bytes) {
-  errno = 0;
-  std::unique_ptr<std::FILE, FileCloser> stream(std::fopen(file.c_str(), "rb"));
-  if (!stream) {
-    return hal::make_error(hal::ErrorCode::kIo,
-                           "cannot open image " + file.string() + ": " + std::strerror(errno));
-  }
-  bytes.clear();
-  std::uint8_t chunk[1 << 16];
-  while (true) {
-    const std::size_t got = std::fread(chunk, 1, sizeof chunk, stream.get());
-    bytes.insert(bytes.end(), chunk, chunk + got);
-    if (got < sizeof chunk) break;
-  }
-  if (std::ferror(stream.get())) {
-    return hal::make_error(hal::ErrorCode::kIo,
-                           "cannot read image " + file.string() + ": " + std::strerror(errno));
-  }
-  return {};
-}
-
-}  // namespace
 
 hal::Result<hal::Image> ImageFileReader::read(const std::filesystem::path& file, int expected_width,
                                               int expected_height) {
-  if (auto status = read_bytes(file, bytes_); !status) return tl::unexpected(status.error());
+  if (auto status = read_whole_file(file, bytes_, "image"); !status) return tl::unexpected(status.error());
   // A new pixel buffer per image: imdecode into a reused buffer returns that buffer untouched, and so
   // indistinguishable from success, when the header does not decode. (PNG decoding allocates per image
   // anyway.)

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <memory>
 
+#include "read_whole_file.hpp"
+
 namespace ravon::mocks::dataset {
 namespace {
 
@@ -18,10 +20,6 @@ std::string_view trim(std::string_view text) {
   const auto last = text.find_last_not_of(kBlanks);
   return text.substr(first, last - first + 1);
 }
-
-struct FileCloser {
-  void operator()(std::FILE* file) const { std::fclose(file); }
-};
 
 template <typename Integer>
 hal::Result<Integer> parse_integer(std::string_view field, const TextLocation& where, std::string_view what,
@@ -99,21 +97,8 @@ hal::Status check_yaml_shape(std::string_view text, std::string_view file_name) 
 }
 
 hal::Result<std::string> read_text_file(const std::filesystem::path& path) {
-  errno = 0;
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) {
-    return hal::make_error(hal::ErrorCode::kIo, "cannot open " + path.string() + ": " + std::strerror(errno));
-  }
   std::string text;
-  char buffer[1 << 16];
-  while (true) {
-    const std::size_t got = std::fread(buffer, 1, sizeof buffer, file.get());
-    text.append(buffer, got);
-    if (got < sizeof buffer) break;
-  }
-  if (std::ferror(file.get())) {
-    return hal::make_error(hal::ErrorCode::kIo, "cannot read " + path.string() + ": " + std::strerror(errno));
-  }
+  if (auto status = read_whole_file(path, text, ""); !status) return tl::unexpected(status.error());
   return text;
 }
 

@@ -16,7 +16,7 @@ target_compile_definitions(ravon_vo_signal_tests PRIVATE RAVON_VO_BINARY="$<TARG
 # loopback addresses; without them it skips).
 ravon_add_test(ravon_vo_bench_tests SOURCES ravon_vo_bench_test.cpp ${PROJECT_SOURCE_DIR}/tests/aravis/child_process.cpp
   LINKS ravon_fake_stereo_core ravon::aravis ravon::mocks_sim ravon::test_support ravon_trajectory_tools
-  LABELS threaded slow)
+  LABELS threaded slow SERIAL)
 target_include_directories(ravon_vo_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/aravis)
 add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo)
 target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
@@ -31,7 +31,7 @@ target_compile_definitions(ravon_vo_recording_replay_tests PRIVATE RAVON_VO_BINA
 
 # ravon-vo with its odometry from ravon-odom-node over DDS on loopback, against the in-process run.
 ravon_add_test(ravon_vo_dds_odometry_tests SOURCES ravon_vo_dds_odometry_test.cpp LINKS ravon::hal ravon::test_support
-  LABELS threaded slow)
+  LABELS threaded slow SERIAL)
 add_dependencies(ravon_vo_dds_odometry_tests ravon-vo ravon-odom-node)
 target_compile_definitions(ravon_vo_dds_odometry_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_ODOM_NODE_BINARY="$<TARGET_FILE:ravon-odom-node>")

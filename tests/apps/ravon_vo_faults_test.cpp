@@ -18,6 +18,7 @@
 #include "outputs.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "pipeline_run.hpp"
+#include "pose_collector.hpp"
 #include "ravon_vo_scripted_rig.hpp"
 #include "rig_setup.hpp"
 #include "vo/stereo_odometry.hpp"
@@ -27,19 +28,6 @@ namespace {
 
 using namespace std::chrono_literals;
 constexpr std::int64_t kSecond = 1'000'000'000;
-
-class Collect final : public PoseSink {
- public:
-  explicit Collect(PoseSink* also) : also_(also) {}
-  void on_pose(const PoseRecord& record) override {
-    records.push_back(record);
-    if (also_ != nullptr) also_->on_pose(record);
-  }
-  std::vector<PoseRecord> records;
-
- private:
-  PoseSink* also_;
-};
 
 struct LiveRun {
   std::vector<PoseRecord> records;
@@ -82,7 +70,7 @@ LiveRun run_live(const testing::Faults& faults, PoseSink* also = nullptr,
   options.camera_clock.transport_latency_ns = testing::ScriptedCamera::kLatencyNs;
   options.step_signal = &step_signal;
   options.receive_timeout = receive_timeout;
-  Collect sink(also);
+  testing::PoseCollector sink({}, also);
   auto summary = run_pipeline(*source, &priors, feed->get(), options, sink);
   (*feed)->stop();
   EXPECT_TRUE(summary) << summary.error().message;

@@ -8,6 +8,7 @@
 
 #include "pipeline/stop_signal.hpp"
 #include "pipeline_run.hpp"
+#include "pose_collector.hpp"
 #include "ravon_vo_scripted_rig.hpp"
 #include "rig/simulated_rig.hpp"
 #include "rig_setup.hpp"
@@ -17,18 +18,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-class Collect final : public PoseSink {
- public:
-  explicit Collect(std::chrono::milliseconds delay = 0ms) : delay_(delay) {}
-  void on_pose(const PoseRecord& record) override {
-    if (delay_ > 0ms) std::this_thread::sleep_for(delay_);
-    records.push_back(record);
-  }
-  std::vector<PoseRecord> records;
-
- private:
-  std::chrono::milliseconds delay_;
-};
+using testing::PoseCollector;
 
 mocks::sim::SimConfig small_world() {
   mocks::sim::SimConfig config;
@@ -47,7 +37,7 @@ std::vector<PoseRecord> run_simulation(std::size_t queue_capacity, RunSummary& s
   if (!setup) return {};
   setup->options.queue_capacity = queue_capacity;
   setup->options.max_frames = 40;
-  Collect sink;
+  PoseCollector sink;
   auto result = run_pipeline(*setup->frames, &*setup->priors, setup->feed.get(), setup->options, sink);
   EXPECT_TRUE(result) << result.error().message;
   if (result) summary = *result;
@@ -94,7 +84,7 @@ TEST(RavonVoPipeline, LiveSourceWithASlowLastStageDropsFramesAndCountsEachDrop) 
   RunOptions options;
   options.queue_capacity = 2;
   options.camera_clock.transport_latency_ns = testing::ScriptedCamera::kLatencyNs;
-  Collect slow(250ms);  // the outputs keep up with 4 of the camera's 10 frames a second
+  PoseCollector slow(250ms);  // the outputs keep up with 4 of the camera's 10 frames a second
   auto summary = run_pipeline(*source, nullptr, nullptr, options, slow);
   ASSERT_TRUE(summary) << summary.error().message;
   std::uint64_t dropped = 0;

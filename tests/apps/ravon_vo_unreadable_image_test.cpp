@@ -15,6 +15,7 @@
 #include "mocks/sim/world.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "pipeline_run.hpp"
+#include "pose_collector.hpp"
 
 namespace ravon::apps {
 namespace {
@@ -23,12 +24,6 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kFrames = 20;
 constexpr std::size_t kTruncated = 10;
-
-class Collect final : public PoseSink {
- public:
-  void on_pose(const PoseRecord& record) override { records.push_back(record); }
-  std::vector<PoseRecord> records;
-};
 
 void write_png(const fs::path& file, const hal::Image& image) {
   const cv::Mat mat(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
@@ -74,7 +69,7 @@ std::vector<PoseRecord> run(const fs::path& sequence, RunSummary& summary) {
   auto source = open_dataset(sequence);
   EXPECT_TRUE(source) << source.error().message;
   if (!source) return {};
-  Collect sink;
+  testing::PoseCollector sink;
   auto result = run_pipeline(**source, nullptr, nullptr, RunOptions{}, sink);
   EXPECT_TRUE(result) << result.error().message;
   if (result) summary = *result;

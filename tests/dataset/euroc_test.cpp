@@ -18,8 +18,8 @@ using testing::test_image;
 using testing::write_file;
 using testing::write_png;
 
-constexpr int kWidth = 32;
-constexpr int kHeight = 24;
+constexpr int kEurocWidth = 32;
+constexpr int kEurocHeight = 24;
 
 // A camera looking along the body's x, image x along the body's -y, placed at body y = `y`.
 std::string sensor_yaml(double y,
@@ -48,7 +48,7 @@ void write_camera(const fs::path& folder, const std::vector<std::int64_t>& stamp
   for (std::size_t i = 0; i < stamps.size(); ++i) {
     const std::string name = std::to_string(stamps[i]) + ".png";
     csv += std::to_string(stamps[i]) + "," + name + "\n";
-    write_png(folder / "data" / name, test_image(kWidth, kHeight, seed + static_cast<int>(i)));
+    write_png(folder / "data" / name, test_image(kEurocWidth, kEurocHeight, seed + static_cast<int>(i)));
   }
   write_file(folder / "data.csv", csv);
   write_file(folder / "sensor.yaml", sensor_yaml(y));
@@ -245,7 +245,7 @@ TEST(EurocPlayback, ImageListedButAbsentFailsItsPairNamingTheFile) {
   auto next = camera.receive(std::chrono::milliseconds(0));
   ASSERT_TRUE(next) << next.error().message;
   EXPECT_EQ(next->sequence, 1u);
-  EXPECT_EQ(next->right.image.row(0)[0], test_image(kWidth, kHeight, 51).at<std::uint8_t>(0, 0));
+  EXPECT_EQ(next->right.image.row(0)[0], test_image(kEurocWidth, kEurocHeight, 51).at<std::uint8_t>(0, 0));
 }
 
 TEST(Trajectories, TumAndEurocCsvErrorsNameTheLine) {

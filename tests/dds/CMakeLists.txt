@@ -16,5 +16,5 @@ target_compile_definitions(dds_remote_odometry_vo_tests PRIVATE RAVON_ODOM_NODE=
 add_dependencies(dds_remote_odometry_vo_tests ravon-odom-node)
 
 # Every writer against a ROS 2 default reader and a SensorDataQoS one, and a reliable reader that stalls.
-ravon_add_test(dds_qos_tests SOURCES qos_test.cpp LINKS ravon::dds LABELS threaded)
+ravon_add_test(dds_qos_tests SOURCES qos_test.cpp LINKS ravon::dds LABELS threaded SERIAL)
 add_subdirectory(ros2_reader)

@@ -1,7 +1,7 @@
 # ravon-record and ravon-replay: the recorder's queues, a full disk, the throughput check, and the fake
 # bench's record-and-replay loop (fake GigE cameras on loopback as child processes; skips without root).
 ravon_add_test(record_tests SOURCES recorder_test.cpp
-  LINKS ravon_record_core ravon::mocks_can ravon::mocks_recording LABELS threaded)
+  LINKS ravon_record_core ravon::mocks_can ravon::mocks_recording LABELS threaded SERIAL)
 
 ravon_add_test(record_replay_tests SOURCES fake_bench_record_replay_test.cpp ../aravis/child_process.cpp
   ../aravis/tsan_options.cpp

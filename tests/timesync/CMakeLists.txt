@@ -18,7 +18,7 @@ if(ARAVIS_FOUND)
   # Label timing: it judges scatter in microseconds, which a sanitizer's slowdown swamps (the asan preset
   # leaves it out; the mapper's logic runs under ASan in timesync_tests).
   set_tests_properties(timesync_aravis_fake_camera_stamps PROPERTIES LABELS "aravis;timing"
-                       RESOURCE_LOCK aravis_gv_loopback TIMEOUT 60)
+                       RESOURCE_LOCK aravis_gv_loopback RUN_SERIAL TRUE TIMEOUT 60)
 endif()
 
 if(TARGET ravon-clock-eval)

@@ -8,13 +8,14 @@
 #include <random>
 #include <thread>
 
+#include "time_units.hpp"
 #include "timesync/frame_pairer.hpp"
 #include "timesync/odometry_history.hpp"
 
 namespace ravon::timesync {
 namespace {
 
-constexpr std::int64_t kMs = 1'000'000;
+using testing::kMs;
 
 // Every sample lies on the line y = 2x with x = t in seconds: any torn or mixed read breaks that.
 hal::OdometrySample line_sample(std::int64_t index) {

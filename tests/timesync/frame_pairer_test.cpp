@@ -4,12 +4,13 @@
 
 #include <memory>
 
+#include "time_units.hpp"
 #include "timesync/se2.hpp"
 
 namespace ravon::timesync {
 namespace {
 
-constexpr std::int64_t kMs = 1'000'000;
+using testing::kMs;
 
 hal::OdometrySample odometry_at(std::int64_t t_ns, hal::Pose2 pose, double variance) {
   hal::OdometrySample s;

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <memory>
 
+#include "time_units.hpp"
 #include "timesync/se2.hpp"
 
 namespace ravon::timesync {
 namespace {
 
-constexpr std::int64_t kMs = 1'000'000;
+using testing::kMs;
 
 std::unique_ptr<OdometryHistory> make_history(std::size_t capacity = 16, std::int64_t max_gap_ns = 50 * kMs) {
   auto history = OdometryHistory::create({capacity, max_gap_ns});

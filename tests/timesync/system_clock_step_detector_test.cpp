@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "time_units.hpp"
+
 namespace ravon::timesync {
 namespace {
 
-constexpr std::int64_t kMs = 1'000'000;
+using testing::kMs;
 
 TEST(SystemClockStepDetector, TellsAStepFromASlew) {
   ClockStepSignal signal;

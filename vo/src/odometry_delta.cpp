@@ -3,26 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vo/small_motion.hpp"
+
 namespace ravon::vo {
 namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
-
-Eigen::Isometry3d exp_small(const Vector6d& xi) {
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  const double angle = xi.tail<3>().norm();
-  if (angle > 0) m.linear() = Eigen::AngleAxisd(angle, xi.tail<3>() / angle).toRotationMatrix();
-  m.translation() = xi.head<3>();
-  return m;
-}
-
-Vector6d log_small(const Eigen::Isometry3d& m) {
-  const Eigen::AngleAxisd aa(m.linear());
-  Vector6d xi;
-  xi << m.translation(), aa.axis() * aa.angle();
-  return xi;
-}
 
 Eigen::Isometry3d to_camera(const Eigen::Isometry3d& vehicle_delta,
                             const Eigen::Isometry3d& vehicle_from_camera) {

@@ -7,6 +7,7 @@
 
 #include "vo/flow_prediction.hpp"
 #include "vo/rigid_solver.hpp"
+#include "vo/small_motion.hpp"
 
 namespace ravon::vo {
 namespace {
@@ -15,13 +16,6 @@ RansacParams consensus_params(const OdometryParams& odometry, const GateParams& 
   RansacParams p = odometry.ransac;
   p.inlier_threshold_px = gate.distrust_inlier_px;
   return p;
-}
-
-Eigen::Matrix<double, 6, 1> log_small(const Eigen::Isometry3d& m) {
-  const Eigen::AngleAxisd aa(m.linear());
-  Eigen::Matrix<double, 6, 1> xi;
-  xi << m.translation(), aa.axis() * aa.angle();
-  return xi;
 }
 
 }  // namespace

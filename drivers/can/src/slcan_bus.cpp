@@ -9,14 +9,11 @@
 #include <cstring>
 #include <thread>
 
+#include "errno_text.hpp"
 #include "host_clock.hpp"
 
 namespace ravon::drivers::can {
 namespace {
-
-std::string errno_text(const std::string& what) {
-  return what + ": " + std::strerror(errno);
-}
 
 int remaining_ms(std::chrono::steady_clock::time_point deadline) {
   const auto left =

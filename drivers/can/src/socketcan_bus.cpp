@@ -14,14 +14,11 @@
 #include <cstring>
 #include <thread>
 
+#include "errno_text.hpp"
 #include "host_clock.hpp"
 
 namespace ravon::drivers::can {
 namespace {
-
-std::string errno_text(const std::string& what) {
-  return what + ": " + std::strerror(errno);
-}
 
 std::int64_t to_ns(const timespec& stamp) {
   return static_cast<std::int64_t>(stamp.tv_sec) * 1'000'000'000 + stamp.tv_nsec;

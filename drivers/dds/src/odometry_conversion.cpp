@@ -16,7 +16,6 @@ constexpr std::array<std::size_t, 3> kPlanarToRos{0, 1, 5};
 constexpr std::array<std::size_t, 3> kUnobservedRos{2, 3, 4};
 // A unit quaternion about z has |x|, |y| at rounding level; more than this is a tilted pose.
 constexpr double kPlanarTolerance = 1e-6;
-constexpr double kUnitTolerance = 1e-6;
 
 std::array<double, 9> symmetric_floored(const std::array<double, 9>& c) {
   std::array<double, 9> out = c;
@@ -93,7 +92,7 @@ hal::Result<hal::OdometrySample> from_ros_odometry(const OdometryMsg& message, h
     return refuse("pose.pose has a value that is not finite");
   if (!all_finite(message.pose.covariance)) return refuse("pose.covariance has a value that is not finite");
   const double norm = std::sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w);
-  if (std::abs(norm - 1) > kUnitTolerance)
+  if (std::abs(norm - 1) > kUnitQuaternionTolerance)
     return refuse("pose.pose.orientation is not a unit quaternion (norm " + std::to_string(norm) + ")");
   if (std::abs(o.x) > kPlanarTolerance || std::abs(o.y) > kPlanarTolerance)
     return refuse("pose.pose.orientation is not a rotation about z; a planar odometry sample cannot hold it");

@@ -9,8 +9,6 @@ namespace ravon::drivers::dds {
 
 namespace {
 
-constexpr double kUnitTolerance = 1e-6;
-
 void to_ros_pose(const VoPose& pose, PoseWithCovarianceMsg& out) {
   const auto& t = pose.world_from_body.translation;
   const Quaternion q = quaternion_from_rotation(pose.world_from_body.rotation);
@@ -29,7 +27,7 @@ hal::Result<VoPose> from_ros_pose(const TimeMsg& stamp, const PoseWithCovariance
                 std::isfinite(o.y) && std::isfinite(o.z) && std::isfinite(o.w);
   for (const double c : in.covariance) finite = finite && std::isfinite(c);
   if (!finite) return refuse("the pose or its covariance has a value that is not finite");
-  if (std::abs(std::sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w) - 1) > kUnitTolerance)
+  if (std::abs(std::sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w) - 1) > kUnitQuaternionTolerance)
     return refuse("the orientation is not a unit quaternion");
   if (stamp.nanosec >= 1'000'000'000u) return refuse("header.stamp.nanosec is not below 1e9");
 

@@ -11,6 +11,9 @@ struct Quaternion {
   double w = 1;
 };
 
+// How far from 1 the norm of a received orientation may be.
+inline constexpr double kUnitQuaternionTolerance = 1e-6;
+
 Quaternion quaternion_from_yaw(double yaw);
 double yaw_from_quaternion(const Quaternion& q);
 // `rotation` is row-major 3x3 and orthonormal.
