@@ -32,6 +32,25 @@ std::string first_line(const std::string& text) {
   return text.substr(0, text.find('\n'));
 }
 
+// ravon-vo --asl on `recording` into out/replay: every frame after the first had the recorded odometry,
+// and the poses, stamps and wheel trajectory are those of the live run in out/live.
+void expect_replay_as_live(const fs::path& recording, const fs::path& out) {
+  ASSERT_EQ(ravon::test_support::run_logged({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display",
+                                             "--no-publish", "--output", (out / "replay").string()},
+                                            out / "replay.log"),
+            0)
+      << text_of(out / "replay.log");
+  const std::string replay_log = text_of(out / "replay.log");
+  EXPECT_EQ(replay_log.find("odometry none"), std::string::npos) << replay_log;
+  EXPECT_NE(replay_log.find("vision only 0,"), std::string::npos)
+      << "every frame after the first had a prior";
+  const std::string live_tum = text_of(out / "live" / "trajectory.tum");
+  ASSERT_GT(std::count(live_tum.begin(), live_tum.end(), '\n'), 25);
+  EXPECT_EQ(text_of(out / "replay" / "trajectory.tum"), live_tum)
+      << "the replayed poses and stamps are the live run's";
+  EXPECT_EQ(text_of(out / "replay" / "wheels.tum"), text_of(out / "live" / "wheels.tum"));
+}
+
 TEST(RavonVoRecordingReplay, ARecordingReplaysWithItsOdometryExtrinsicsAndAxesAsTheLiveRun) {
   const fs::path out = fs::temp_directory_path() / ("ravon_vo_replay_" + std::to_string(getpid()));
   fs::remove_all(out);
@@ -53,22 +72,8 @@ TEST(RavonVoRecordingReplay, ARecordingReplaysWithItsOdometryExtrinsicsAndAxesAs
                 out / "live.log"),
             0)
       << text_of(out / "live.log");
-  ASSERT_EQ(ravon::test_support::run_logged({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display",
-                                             "--no-publish", "--output", (out / "replay").string()},
-                                            out / "replay.log"),
-            0)
-      << text_of(out / "replay.log");
-
-  const std::string replay_log = text_of(out / "replay.log");
-  EXPECT_EQ(replay_log.find("odometry none"), std::string::npos) << replay_log;
-  EXPECT_NE(replay_log.find("vision only 0,"), std::string::npos)
-      << "every frame after the first had a prior";
-
-  const std::string live_tum = text_of(out / "live" / "trajectory.tum");
+  ASSERT_NO_FATAL_FAILURE(expect_replay_as_live(recording, out));
   const std::string replay_tum = text_of(out / "replay" / "trajectory.tum");
-  ASSERT_GT(std::count(live_tum.begin(), live_tum.end(), '\n'), 25);
-  EXPECT_EQ(replay_tum, live_tum) << "the replayed poses and stamps are the live run's";
-  EXPECT_EQ(text_of(out / "replay" / "wheels.tum"), text_of(out / "live" / "wheels.tum"));
   EXPECT_EQ(text_of(out / "replay" / "trajectory_vehicle.kitti"),
             text_of(out / "live" / "trajectory_vehicle.kitti"));
 
@@ -113,20 +118,7 @@ TEST(RavonVoRecordingReplay, ARecordingOfTheBuiltInWorldReplaysWithItsOdometryAs
                                       out / "live.log"),
       0)
       << text_of(out / "live.log");
-  ASSERT_EQ(ravon::test_support::run_logged({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display",
-                                             "--no-publish", "--output", (out / "replay").string()},
-                                            out / "replay.log"),
-            0)
-      << text_of(out / "replay.log");
-
-  const std::string replay_log = text_of(out / "replay.log");
-  EXPECT_EQ(replay_log.find("odometry none"), std::string::npos) << replay_log;
-  EXPECT_NE(replay_log.find("vision only 0,"), std::string::npos)
-      << "every frame after the first had a prior";
-  const std::string live_tum = text_of(out / "live" / "trajectory.tum");
-  ASSERT_GT(std::count(live_tum.begin(), live_tum.end(), '\n'), 25);
-  EXPECT_EQ(text_of(out / "replay" / "trajectory.tum"), live_tum);
-  EXPECT_EQ(text_of(out / "replay" / "wheels.tum"), text_of(out / "live" / "wheels.tum"));
+  ASSERT_NO_FATAL_FAILURE(expect_replay_as_live(recording, out));
   fs::remove_all(out);
 }
 
