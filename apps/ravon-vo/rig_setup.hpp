@@ -33,6 +33,7 @@ struct Setup {
 // pair is not one: its successor comes two periods after the last pair, and a timeout of two periods would
 // call it lost or not by the jitter.
 std::chrono::milliseconds camera_gap_timeout(double frame_rate_hz);
+
 // A KITTI or ASL folder, vision only.
 rig::RigConfig dataset_rig(rig::SourceKind kind, const std::filesystem::path& folder);
 // An ASL folder; a ravon recording (one with the rig.yaml that ravon-record copies) replays as its live

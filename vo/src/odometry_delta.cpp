@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vo/matrix6.hpp"
 #include "vo/small_motion.hpp"
 
 namespace ravon::vo {
 namespace {
-
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 Eigen::Isometry3d to_camera(const Eigen::Isometry3d& vehicle_delta,
                             const Eigen::Isometry3d& vehicle_from_camera) {

@@ -4,9 +4,11 @@
 // SE(3)'s log; for the motion between two frames the difference is negligible).
 #include <Eigen/Geometry>
 
+#include "vo/matrix6.hpp"
+
 namespace ravon::vo {
 
-inline Eigen::Isometry3d exp_small(const Eigen::Matrix<double, 6, 1>& xi) {
+inline Eigen::Isometry3d exp_small(const Vector6d& xi) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
   const double angle = xi.tail<3>().norm();
   if (angle > 0) m.linear() = Eigen::AngleAxisd(angle, xi.tail<3>() / angle).toRotationMatrix();
@@ -14,9 +16,9 @@ inline Eigen::Isometry3d exp_small(const Eigen::Matrix<double, 6, 1>& xi) {
   return m;
 }
 
-inline Eigen::Matrix<double, 6, 1> log_small(const Eigen::Isometry3d& m) {
+inline Vector6d log_small(const Eigen::Isometry3d& m) {
   const Eigen::AngleAxisd aa(m.linear());
-  Eigen::Matrix<double, 6, 1> xi;
+  Vector6d xi;
   xi << m.translation(), aa.axis() * aa.angle();
   return xi;
 }

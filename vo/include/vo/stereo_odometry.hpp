@@ -22,6 +22,7 @@
 #include "vo/feature_detector.hpp"
 #include "vo/frame_report.hpp"
 #include "vo/image_pyramid.hpp"
+#include "vo/matrix6.hpp"
 #include "vo/motion_prior.hpp"
 #include "vo/params.hpp"
 #include "vo/pose_refiner.hpp"
@@ -33,7 +34,6 @@
 
 namespace ravon::vo {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
 class SlidingWindow;
 
 struct StepResult {

@@ -9,11 +9,11 @@
 #include <Eigen/Geometry>
 #include <array>
 
+#include "vo/matrix6.hpp"
+
 namespace ravon::vo {
 
 using WindowPose = std::array<double, 7>;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 WindowPose to_window_pose(const Eigen::Isometry3d& world_from_camera);
 Eigen::Isometry3d to_isometry(const WindowPose& pose);
