@@ -1,11 +1,14 @@
 // ravon-eval: compares a trajectory with ground truth (RPE over 1 and 10 frames, ATE, end-point drift,
-// the KITTI segment metric) and draws a top view as PNG.
+// the KITTI segment metric) and draws plots of the errors with gnuplot.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "eval_plots.hpp"
 #include "metrics_report.hpp"
-#include "top_view_plot.hpp"
+#include "plots/gnuplot.hpp"
 #include "trajectory_io.hpp"
 
 int main(int argc, char** argv) {
@@ -14,11 +17,16 @@ int main(int argc, char** argv) {
       "Compare an estimated trajectory with ground truth. Both files are TUM (t x y z qx qy qz qw; paired by "
       "time) or KITTI (3x4 row-major per line; paired by line). Both are re-anchored to start at the "
       "identity."};
-  std::string estimate_file, truth_file, plot_file;
+  std::string estimate_file, truth_file, plot_dir;
   double max_dt_s = 0.02;
   app.add_option("--estimate", estimate_file, "estimated trajectory")->required()->check(CLI::ExistingFile);
   app.add_option("--truth", truth_file, "ground-truth trajectory")->required()->check(CLI::ExistingFile);
-  app.add_option("--plot", plot_file, "write a top view (estimate against ground truth) to this PNG");
+  app.add_option(
+      "--plot", plot_dir,
+      "folder for the plots, drawn by gnuplot, each as PNG with its CSV and gnuplot script: "
+      "top_view (estimate and ground truth from above), trajectory_error (the estimate coloured by "
+      "its translation error), errors (translation and rotation error over time) and "
+      "rpe_segments (the relative pose error per segment length)");
   app.add_option("--max-dt", max_dt_s, "TUM pairing: largest time difference in seconds")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -34,8 +42,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   Trajectory est, gt;
+  std::vector<std::int64_t> t_ns;  // the pairs' times; empty for KITTI files
   if (!estimate->t_ns.empty() && !truth->t_ns.empty()) {
-    associate(*estimate, *truth, static_cast<std::int64_t>(max_dt_s * 1e9), est, gt);
+    associate(*estimate, *truth, static_cast<std::int64_t>(max_dt_s * 1e9), est, gt, t_ns);
   } else if (estimate->t_ns.empty() && truth->t_ns.empty()) {
     est = estimate->poses;
     gt = truth->poses;
@@ -50,12 +59,17 @@ int main(int argc, char** argv) {
   }
   const TrajectoryMetrics metrics = evaluate(est, gt);
   std::printf("%s", format_metrics(metrics).c_str());
-  if (!plot_file.empty()) {
-    if (auto ok = write_top_view(plot_file, est, gt, estimate_file); !ok) {
+  if (!plot_dir.empty()) {
+    if (auto ok = write_eval_plots(plot_dir, est, gt, t_ns, metrics, estimate_file); !ok) {
       std::fprintf(stderr, "ravon-eval: %s\n", ok.error().message.c_str());
       return 1;
     }
-    std::printf("top view written to %s\n", plot_file.c_str());
+    if (ravon::plots::gnuplot_missing()) {
+      std::printf("plot data and gnuplot scripts written to %s (no PNG: gnuplot is not on PATH)\n",
+                  plot_dir.c_str());
+    } else {
+      std::printf("plots written to %s\n", plot_dir.c_str());
+    }
   }
   return 0;
 }

@@ -1,91 +1,67 @@
 #include "top_view_plot.hpp"
 
 #include <algorithm>
-#include <array>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <vector>
+#include <cstdio>
+
+#include "plots/gnuplot.hpp"
+#include "plots/script.hpp"
+#include "plots/text_file.hpp"
+#include "top_view_axes.hpp"
 
 namespace ravon::eval {
 namespace {
 
-Trajectory anchored(const Trajectory& t) {
-  Trajectory out = t;
-  if (out.empty()) return out;
-  const Eigen::Isometry3d first_inverse = out.front().inverse();
-  for (auto& p : out) p = first_inverse * p;
-  return out;
+// Row i of both trajectories side by side; the shorter one's fields are empty past its end.
+std::string top_view_csv(const Trajectory& estimate, const Trajectory& reference, const TopViewAxes& axes) {
+  const std::string h = axes.name(axes.horizontal), v = axes.name(axes.vertical);
+  std::string csv = "estimate_" + h + "_m,estimate_" + v + "_m,reference_" + h + "_m,reference_" + v + "_m\n";
+  const auto fields = [&](const Trajectory& t, std::size_t i) -> std::string {
+    if (i >= t.size()) return ",";
+    char text[64];
+    std::snprintf(text, sizeof text, "%.4f,%.4f", t[i].translation()[axes.horizontal],
+                  t[i].translation()[axes.vertical]);
+    return text;
+  };
+  for (std::size_t i = 0; i < std::max(estimate.size(), reference.size()); ++i) {
+    csv += fields(estimate, i) + "," + fields(reference, i) + "\n";
+  }
+  return csv;
+}
+
+std::string top_view_script(const std::filesystem::path& png, const std::string& title,
+                            const std::string& reference_label, bool has_reference, const TopViewAxes& axes,
+                            const TopViewWindow& window) {
+  const std::string h = axes.name(axes.horizontal), v = axes.name(axes.vertical);
+  const std::string csv = plots::string_literal(plots::sibling(png.filename(), ".csv").string());
+  std::string script = plots::script_preamble(png, 800, 800) + "set title " + plots::string_literal(title) +
+                       "\n" + top_view_axes_script(axes, window) + "plot ";
+  if (has_reference) {
+    script += csv + " using 'reference_" + h + "_m':'reference_" + v +
+              "_m' with lines lw 2 lc rgb '#009e73' title " + plots::string_literal(reference_label) +
+              ", \\\n     ";
+  }
+  return script + csv + " using 'estimate_" + h + "_m':'estimate_" + v +
+         "_m' with lines lw 2 lc rgb '#0072b2' title 'estimate'\n";
 }
 
 }  // namespace
 
 hal::Status write_top_view(const std::filesystem::path& file, const Trajectory& estimate_in,
-                           const Trajectory& truth_in, const std::string& title,
+                           const Trajectory& reference_in, const std::string& title,
                            const std::string& reference_label) {
-  const Trajectory estimate = anchored(estimate_in), truth = anchored(truth_in);
-  const Trajectory& reference = truth.empty() ? estimate : truth;
-  if (reference.empty()) return hal::make_error(hal::ErrorCode::kInvalidData, "top view: no poses to draw");
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const auto* t : {&estimate, &truth}) {
-    for (const auto& p : *t) {
-      lo = lo.cwiseMin(p.translation());
-      hi = hi.cwiseMax(p.translation());
-    }
+  const Trajectory estimate = anchored_at_start(estimate_in), reference = anchored_at_start(reference_in);
+  const Trajectory& frame_source = reference.empty() ? estimate : reference;
+  if (frame_source.empty())
+    return hal::make_error(hal::ErrorCode::kInvalidData, "top view: no poses to draw");
+  const TopViewAxes axes = top_view_axes(frame_source);
+  if (auto csv =
+          plots::write_text_file(plots::sibling(file, ".csv"), top_view_csv(estimate, reference, axes));
+      !csv) {
+    return csv;
   }
-  const Eigen::Vector3d ref_extent = [&] {
-    Eigen::Vector3d l = Eigen::Vector3d::Constant(1e300), h = -l;
-    for (const auto& p : reference) {
-      l = l.cwiseMin(p.translation());
-      h = h.cwiseMax(p.translation());
-    }
-    return Eigen::Vector3d(h - l);
-  }();
-  std::array<int, 3> axes{0, 1, 2};
-  std::sort(axes.begin(), axes.end(), [&](int a, int b) { return ref_extent[a] > ref_extent[b]; });
-  // A camera frame (z forward, y down) moves mostly along z: view x-z. A vehicle or world frame (z up): x-y.
-  const int ax = 0, ay = axes[0] == 2 ? 2 : 1;
-  const int size = 800, margin = 60;
-  const double span = std::max({hi[ax] - lo[ax], hi[ay] - lo[ay], 0.1});
-  const double scale = (size - 2 * margin) / span;
-  const double mid_x = 0.5 * (lo[ax] + hi[ax]), mid_y = 0.5 * (lo[ay] + hi[ay]);
-  auto pixel = [&](const Eigen::Isometry3d& p) {
-    return cv::Point(static_cast<int>(size / 2.0 + (p.translation()[ax] - mid_x) * scale),
-                     static_cast<int>(size / 2.0 - (p.translation()[ay] - mid_y) * scale));
-  };
-  cv::Mat image(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
-  // A 1 m / 10 m grid, whichever gives a readable spacing.
-  const double grid = span > 40 ? 10.0 : (span > 4 ? 1.0 : 0.1);
-  for (double g = std::floor(lo[ax] / grid) * grid; g <= hi[ax]; g += grid) {
-    const int x = static_cast<int>(size / 2.0 + (g - mid_x) * scale);
-    cv::line(image, {x, 0}, {x, size}, cv::Scalar(235, 235, 235));
-  }
-  for (double g = std::floor(lo[ay] / grid) * grid; g <= hi[ay]; g += grid) {
-    const int y = static_cast<int>(size / 2.0 - (g - mid_y) * scale);
-    cv::line(image, {0, y}, {size, y}, cv::Scalar(235, 235, 235));
-  }
-  auto draw = [&](const Trajectory& t, const cv::Scalar& colour) {
-    std::vector<cv::Point> points;
-    for (const auto& p : t) points.push_back(pixel(p));
-    if (!points.empty()) cv::polylines(image, points, false, colour, 2, cv::LINE_AA);
-  };
-  draw(truth, cv::Scalar(0, 160, 0));
-  draw(estimate, cv::Scalar(200, 60, 0));
-  const char* names = "xyz";
-  cv::putText(image, title, {10, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  if (!truth.empty()) {
-    cv::putText(image, reference_label, {10, size - 35}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 160, 0),
-                1, cv::LINE_AA);
-  }
-  cv::putText(image, "estimate", {10, size - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(200, 60, 0), 1,
-              cv::LINE_AA);
-  const std::string axes_text = std::string("horizontal: ") + names[ax] + ", vertical: " + names[ay] +
-                                ", grid " + cv::format("%g", grid) + " m";
-  cv::putText(image, axes_text, {size - 330, size - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
-  if (!cv::imwrite(file.string(), image)) {
-    return hal::make_error(hal::ErrorCode::kIo, file.string() + ": cannot write the PNG");
-  }
-  return {};
+  return plots::render(plots::sibling(file, ".gp"),
+                       top_view_script(file, title, reference_label, !reference.empty(), axes,
+                                       top_view_window(estimate, reference, axes)));
 }
 
 }  // namespace ravon::eval

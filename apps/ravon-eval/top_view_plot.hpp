@@ -1,6 +1,6 @@
 #pragma once
 // A top view of an estimated trajectory against a reference (the ground truth, or on a live run the wheel
-// odometry), drawn with OpenCV.
+// odometry), drawn by gnuplot.
 #include <filesystem>
 #include <string>
 
@@ -9,9 +9,10 @@
 
 namespace ravon::eval {
 
-// Projects onto x-z when the reference moves mostly along z (a camera frame, z forward), else onto x-y (a
-// vehicle or world frame, z up); both trajectories anchored at the identity. An empty reference draws the
-// estimate alone. Writes a PNG.
+// Both trajectories anchored at the identity, seen from above (top_view_axes), in metres at equal scale.
+// An empty reference draws the estimate alone. Writes the points as <stem>.csv and the gnuplot script as
+// <stem>.gp beside `file` (the PNG), then runs gnuplot; without gnuplot on PATH it writes the CSV and the
+// script, warns once and succeeds.
 hal::Status write_top_view(const std::filesystem::path& file, const Trajectory& estimate,
                            const Trajectory& reference, const std::string& title,
                            const std::string& reference_label = "ground truth");

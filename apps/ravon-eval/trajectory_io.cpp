@@ -89,9 +89,11 @@ hal::Status write_kitti(const std::filesystem::path& file, const Trajectory& pos
 }
 
 void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth, std::int64_t max_dt_ns,
-               Trajectory& matched_estimate, Trajectory& matched_truth) {
+               Trajectory& matched_estimate, Trajectory& matched_truth,
+               std::vector<std::int64_t>& matched_t_ns) {
   matched_estimate.clear();
   matched_truth.clear();
+  matched_t_ns.clear();
   std::size_t j = 0;
   for (std::size_t i = 0; i < estimate.poses.size() && i < estimate.t_ns.size(); ++i) {
     const std::int64_t t = estimate.t_ns[i];
@@ -100,6 +102,7 @@ void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth
     if (j < truth.t_ns.size() && std::llabs(truth.t_ns[j] - t) <= max_dt_ns) {
       matched_estimate.push_back(estimate.poses[i]);
       matched_truth.push_back(truth.poses[j]);
+      matched_t_ns.push_back(t);
     }
   }
 }

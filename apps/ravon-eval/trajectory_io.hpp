@@ -42,9 +42,11 @@ hal::Status write_tum(const std::filesystem::path& file, const std::vector<std::
                       const Trajectory& poses);
 hal::Status write_kitti(const std::filesystem::path& file, const Trajectory& poses);
 
-// Pairs each estimated pose with the truth pose nearest in time (within max_dt_ns); both sorted.
+// Pairs each estimated pose with the truth pose nearest in time (within max_dt_ns); both sorted. The pairs'
+// times are the estimate's (matched_t_ns).
 void associate(const StampedTrajectory& estimate, const StampedTrajectory& truth, std::int64_t max_dt_ns,
-               Trajectory& matched_estimate, Trajectory& matched_truth);
+               Trajectory& matched_estimate, Trajectory& matched_truth,
+               std::vector<std::int64_t>& matched_t_ns);
 
 // A motion error as two CSV fields, millimetres and degrees ("12.345,0.1234"); two empty fields without one.
 std::string motion_error_fields(const std::optional<MotionError>& error);

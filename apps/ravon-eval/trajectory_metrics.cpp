@@ -18,23 +18,12 @@ double angle_deg(const Eigen::Matrix3d& r) {
 }
 
 std::optional<SegmentError> kitti_segments(const Trajectory& est, const Trajectory& gt) {
-  std::vector<double> distance(gt.size(), 0.0);
-  for (std::size_t i = 1; i < gt.size(); ++i) {
-    distance[i] = distance[i - 1] + (gt[i].translation() - gt[i - 1].translation()).norm();
-  }
   SegmentError e;
-  for (std::size_t first = 0; first < gt.size(); first += 10) {
-    for (double length = 100; length <= 800; length += 100) {
-      const auto last_it = std::lower_bound(distance.begin() + static_cast<std::ptrdiff_t>(first),
-                                            distance.end(), distance[first] + length);
-      if (last_it == distance.end()) continue;
-      const auto last = static_cast<std::size_t>(last_it - distance.begin());
-      const Eigen::Isometry3d error =
-          (gt[first].inverse() * gt[last]).inverse() * (est[first].inverse() * est[last]);
-      e.translation_percent += error.translation().norm() / length * 100.0;
-      e.rotation_deg_per_m += angle_deg(error.linear()) / length;
-      ++e.segments;
-    }
+  const std::vector<double> kitti_lengths = segment_lengths(100);  // 100 .. 800 m
+  for (const SegmentLengthError& at_length : segment_errors(est, gt, kitti_lengths)) {
+    e.translation_percent += at_length.translation_percent * at_length.segments;
+    e.rotation_deg_per_m += at_length.rotation_deg_per_m * at_length.segments;
+    e.segments += at_length.segments;
   }
   if (e.segments == 0) return std::nullopt;
   e.translation_percent /= e.segments;
@@ -67,6 +56,53 @@ RelativeError relative_error(const Trajectory& est, const Trajectory& gt, int st
     e.rotation_deg /= e.pairs;
   }
   return e;
+}
+
+std::vector<MotionError> pose_errors(const Trajectory& estimate, const Trajectory& truth) {
+  const std::size_t n = std::min(estimate.size(), truth.size());
+  if (n == 0) return {};
+  const Trajectory est = anchored(estimate, n), gt = anchored(truth, n);
+  std::vector<MotionError> errors;
+  errors.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) errors.push_back(motion_error(est[i], gt[i]));
+  return errors;
+}
+
+std::vector<SegmentLengthError> segment_errors(const Trajectory& est, const Trajectory& gt,
+                                               const std::vector<double>& lengths_m) {
+  const std::size_t n = std::min(est.size(), gt.size());
+  std::vector<double> distance(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) {
+    distance[i] = distance[i - 1] + (gt[i].translation() - gt[i - 1].translation()).norm();
+  }
+  std::vector<SegmentLengthError> errors;
+  for (const double length : lengths_m) {
+    if (length <= 0) continue;
+    SegmentLengthError e{.length_m = length};
+    for (std::size_t first = 0; first < n; first += 10) {
+      const auto last_it = std::lower_bound(distance.begin() + static_cast<std::ptrdiff_t>(first),
+                                            distance.end(), distance[first] + length);
+      if (last_it == distance.end()) continue;
+      const auto last = static_cast<std::size_t>(last_it - distance.begin());
+      const Eigen::Isometry3d error =
+          (gt[first].inverse() * gt[last]).inverse() * (est[first].inverse() * est[last]);
+      e.translation_percent += error.translation().norm() / length * 100.0;
+      e.rotation_deg_per_m += angle_deg(error.linear()) / length;
+      ++e.segments;
+    }
+    if (e.segments == 0) continue;
+    e.translation_percent /= e.segments;
+    e.rotation_deg_per_m /= e.segments;
+    errors.push_back(e);
+  }
+  return errors;
+}
+
+std::vector<double> segment_lengths(double path_length_m) {
+  const double unit = path_length_m >= 100 ? 100 : path_length_m / 10;
+  std::vector<double> lengths;
+  for (int k = 1; k <= 8; ++k) lengths.push_back(k * unit);
+  return lengths;
 }
 
 TrajectoryMetrics evaluate(const Trajectory& estimate, const Trajectory& truth) {

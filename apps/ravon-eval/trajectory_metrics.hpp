@@ -45,4 +45,23 @@ TrajectoryMetrics evaluate(const Trajectory& estimate, const Trajectory& truth);
 
 RelativeError relative_error(const Trajectory& estimate, const Trajectory& truth, int step);
 
+// Each pose's error against the truth's, both anchored at their first pose: what the ATE averages.
+std::vector<MotionError> pose_errors(const Trajectory& estimate, const Trajectory& truth);
+
+// The KITTI segment metric at one length: the mean over the segments of that length that start at every
+// tenth pose, as KITTI's development kit takes them.
+struct SegmentLengthError {
+  double length_m = 0;
+  int segments = 0;
+  double translation_percent = 0;
+  double rotation_deg_per_m = 0;
+};
+// One entry per length of `lengths_m` that the run holds a segment of, in their order.
+std::vector<SegmentLengthError> segment_errors(const Trajectory& estimate, const Trajectory& truth,
+                                               const std::vector<double>& lengths_m);
+
+// The KITTI benchmark's lengths, 100, 200 .. 800 m, for a path of at least 100 m; for a shorter one 10, 20
+// .. 80 % of it.
+std::vector<double> segment_lengths(double path_length_m);
+
 }  // namespace ravon::eval

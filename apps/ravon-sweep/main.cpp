@@ -1,15 +1,18 @@
 // ravon-sweep: the disturber sweep of issue 9. Runs each scenario at each disturber coverage, the VO with
 // the odometry filter off (vision only) and on (vision + wheel prediction), and prints one table; writes
-// it as sweep.csv and sweep.png (end-point drift against coverage) into the output folder, with every step's
-// motion error against the simulator in frames.csv. --oracle adds a control run whose classifier is the
-// simulator's disturber mask: what perfect wrong-flow classification alone would give.
+// it as sweep.csv and draws it with gnuplot as sweep.png (end-point drift against coverage; the script beside
+// it as sweep.gp) into the output folder, with every step's motion error against the simulator in frames.csv.
+// --oracle adds a control run whose classifier is the simulator's disturber mask: what perfect wrong-flow
+// classification alone would give.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
+#include "plots/gnuplot.hpp"
 #include "sweep_output.hpp"
+#include "sweep_plot.hpp"
 #include "sweep_run.hpp"
 
 int main(int argc, char** argv) {
@@ -41,7 +44,9 @@ int main(int argc, char** argv) {
   app.add_option("--overlays", overlays,
                  "folder to save the filter-on flow overlay of every frame as PNG (kept flow blue, rejected "
                  "yellow); off when empty");
-  app.add_option("--output", output, "folder for sweep.csv, frames.csv (per step) and sweep.png")
+  app.add_option(
+         "--output", output,
+         "folder for sweep.csv, frames.csv (per step), and sweep.png with its gnuplot script sweep.gp")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -93,15 +98,17 @@ int main(int argc, char** argv) {
     spdlog::error("--output {}: {}", output, error.message());
     return 1;
   }
-  for (const auto& status : {ravon::sweep::write_csv(output + "/sweep.csv", cells),
-                             ravon::sweep::write_frame_log(output + "/frames.csv", cells),
-                             ravon::sweep::write_plot(output + "/sweep.png", cells)}) {
+  const std::string csv = output + "/sweep.csv";
+  for (const auto& status :
+       {ravon::sweep::write_csv(csv, cells), ravon::sweep::write_frame_log(output + "/frames.csv", cells),
+        ravon::sweep::write_plot(csv, ravon::sweep::sweep_panels(cells))}) {
     if (!status) {
       spdlog::error("{}", status.error().message);
       return 1;
     }
   }
-  std::cout << "wrote " << output << "/sweep.csv, " << output << "/frames.csv and " << output
-            << "/sweep.png\n";
+  std::cout << "wrote " << csv << ", " << output << "/frames.csv and " << output << "/sweep.gp"
+            << (ravon::plots::gnuplot_missing() ? " (no sweep.png: gnuplot is not on PATH)\n"
+                                                : ", drawn as " + output + "/sweep.png\n");
   return 0;
 }

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <map>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "trajectory_io.hpp"
 
@@ -98,66 +95,6 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
     }
   }
   if (!file.flush()) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "writing " + path + " failed"});
-  return {};
-}
-
-hal::Status write_plot(const std::string& path, const std::vector<CellResult>& cells) {
-  std::map<std::string, std::vector<const CellResult*>> by_scenario;
-  // One panel per scenario and estimator.
-  for (const CellResult& c : cells) {
-    by_scenario[std::string(mocks::sim::to_string(c.options.scenario)) + " " +
-                vo::to_string(c.options.estimator)]
-        .push_back(&c);
-  }
-  constexpr int kPanelW = 520, kPanelH = 360, kLeft = 60, kBottom = 50, kTop = 30, kRight = 20;
-  cv::Mat image(kPanelH, kPanelW * std::max<int>(1, static_cast<int>(by_scenario.size())), CV_8UC3,
-                cv::Scalar(255, 255, 255));
-  int panel = 0;
-  for (const auto& [scenario, list] : by_scenario) {
-    const int x0 = panel++ * kPanelW;
-    double max_cov = 0, max_drift = 0;
-    for (const CellResult* c : list) {
-      max_cov = std::max(max_cov, 100 * c->options.coverage);
-      for (const auto& [mode, m] : modes_of(*c)) max_drift = std::max(max_drift, m->end_drift_percent);
-    }
-    max_cov = std::max(max_cov, 1.0);
-    max_drift = std::max(max_drift * 1.1, 0.5);
-    const auto to_px = [&](double cov, double drift) {
-      return cv::Point(x0 + kLeft + static_cast<int>(cov / max_cov * (kPanelW - kLeft - kRight)),
-                       kPanelH - kBottom - static_cast<int>(drift / max_drift * (kPanelH - kBottom - kTop)));
-    };
-    cv::line(image, to_px(0, 0), to_px(max_cov, 0), cv::Scalar(0, 0, 0));
-    cv::line(image, to_px(0, 0), to_px(0, max_drift), cv::Scalar(0, 0, 0));
-    for (int k = 0; k <= 4; ++k) {
-      char label[32];
-      std::snprintf(label, sizeof label, "%.0f", max_cov * k / 4);
-      cv::putText(image, label, to_px(max_cov * k / 4, 0) + cv::Point(-8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                  cv::Scalar(0, 0, 0));
-      std::snprintf(label, sizeof label, "%.2f", max_drift * k / 4);
-      cv::putText(image, label, to_px(0, max_drift * k / 4) + cv::Point(-55, 4), cv::FONT_HERSHEY_SIMPLEX,
-                  0.4, cv::Scalar(0, 0, 0));
-    }
-    cv::putText(image, scenario + ": end-point drift % vs disturber coverage %", cv::Point(x0 + 10, 18),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
-    const std::pair<const char*, cv::Scalar> styles[] = {{"filter off", cv::Scalar(0, 0, 220)},
-                                                         {"filter on", cv::Scalar(200, 80, 0)},
-                                                         {"oracle", cv::Scalar(0, 160, 0)}};
-    for (std::size_t k = 0; k < modes_of(*list.front()).size(); ++k) {
-      const auto& [label, colour] = styles[k];
-      std::vector<cv::Point> points;
-      for (const CellResult* c : list) {
-        const auto modes = modes_of(*c);
-        if (k < modes.size())
-          points.push_back(to_px(100 * c->options.coverage, modes[k].second->end_drift_percent));
-      }
-      cv::polylines(image, points, false, colour, 2, cv::LINE_AA);
-      for (const auto& p : points) cv::circle(image, p, 3, colour, cv::FILLED);
-      cv::putText(image, label, cv::Point(x0 + kPanelW - 120, kTop + 15 + 18 * static_cast<int>(k)),
-                  cv::FONT_HERSHEY_SIMPLEX, 0.45, colour);
-    }
-  }
-  if (!cv::imwrite(path, image))
-    return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "cannot write " + path});
   return {};
 }
 

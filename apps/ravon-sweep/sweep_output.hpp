@@ -1,5 +1,5 @@
 #pragma once
-// The sweep's table: printed, written as CSV, and drawn as a plot of end-point drift against coverage.
+// The sweep's table: printed and written as CSV (sweep_plot.hpp draws the CSV).
 #include <ostream>
 #include <string>
 #include <vector>
@@ -14,7 +14,5 @@ hal::Status write_csv(const std::string& path, const std::vector<CellResult>& ce
 // Every step of every cell and mode: its motion error against the simulator, what the pose used, and the
 // gate's verdicts (prior columns empty where the step had no odometry prior).
 hal::Status write_frame_log(const std::string& path, const std::vector<CellResult>& cells);
-// One panel per scenario: end-point drift (%) against target coverage (%), one line per mode.
-hal::Status write_plot(const std::string& path, const std::vector<CellResult>& cells);
 
 }  // namespace ravon::sweep
