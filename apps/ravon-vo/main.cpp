@@ -52,12 +52,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option(
          "--output", output_dir,
-         "folder for trajectory.tum, trajectory_<frame>.kitti, wheels.tum, frames.csv, top_view.png (the "
-         "TUM files say their frame in their header)")
+         "folder for trajectory.tum, trajectory_<frame>.kitti, wheels.tum, frames.csv, and top_view.png "
+         "drawn by gnuplot from top_view.csv with its script top_view.gp (the TUM files say their frame in "
+         "their header)")
       ->capture_default_str();
   app.add_option("--overlay", overlay_dir,
                  "write each frame's flow overlay (kept blue, rejected yellow) here");
-  app.add_flag("--no-display", no_display, "no live view even when $DISPLAY is set");
+  app.add_flag(
+      "--no-display", no_display,
+      "no live view even when $DISPLAY is set (the view: the flow overlay, the top view and a status "
+      "line; keys: space pauses, n steps one frame, s saves snapshot_<frame>.png to --output)");
   // The old spelling, which read as if it turned the window estimator off.
   app.add_flag("--no-window", no_display)->group("");
   app.add_option("--estimator", estimator,
@@ -136,6 +140,7 @@ int main(int argc, char** argv) {
   output.folder = output_dir;
   if (!overlay_dir.empty()) output.overlay_folder = overlay_dir;
   output.window = display;
+  output.camera = frames.calibration().left;
   output.expected_frames = max_frames > 0 && frames.frame_count() > 0
                                ? std::min(max_frames, frames.frame_count())
                                : frames.frame_count();

@@ -5,13 +5,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "metrics_report.hpp"
 #include "top_view_plot.hpp"
 #include "trajectory_io.hpp"
+#include "vo/flow_overlay.hpp"
 
 namespace ravon::apps {
 namespace {
@@ -36,8 +37,6 @@ void progress(std::size_t done, std::size_t total, double last_ms) {
   std::fflush(stderr);
 }
 
-constexpr const char* kWindow = "ravon-vo";
-
 // What the trajectory files hold, in their headers (TUM) and names (KITTI, which has no comments).
 const char* frame_name(TruthFrame frame) {
   return frame == TruthFrame::kLeftCamera ? "left_camera" : "vehicle";
@@ -51,6 +50,20 @@ std::string tum_header(const char* what, TruthFrame frame) {
           : "world_from_vehicle, the vehicle's axes (x forward, y left, z up); world: the vehicle at "
             "the first frame";
   return std::string("# ") + what + ": " + axes + "\n# timestamp[s] tx ty tz qx qy qz qw\n";
+}
+
+// The top view of the frame the trajectory is written in: a camera's x-z (z forward), a vehicle's x-y.
+LiveTopViewAxes top_view_axes(const OutputOptions& options, const Eigen::Isometry3d& vehicle_from_camera) {
+  LiveTopViewAxes axes;
+  if (options.truth_frame == TruthFrame::kLeftCamera) {
+    axes.vertical = 2;
+    axes.forward = axes.optical = Eigen::Vector3d::UnitZ();
+  } else {
+    axes.optical = vehicle_from_camera.linear() * Eigen::Vector3d::UnitZ();
+  }
+  if (options.camera.fx > 0 && options.camera.width > 0)
+    axes.horizontal_fov_rad = 2 * std::atan(0.5 * options.camera.width / options.camera.fx);
+  return axes;
 }
 
 }  // namespace
@@ -101,6 +114,11 @@ Outputs::Outputs(const OutputOptions& options, FrameLog log, TrajectoryFiles fil
       wheels_(options.truth_frame == TruthFrame::kLeftCamera ? odometry_input::TrajectoryFrame::kLeftCamera
                                                              : odometry_input::TrajectoryFrame::kVehicle,
               vehicle_from_camera) {
+  if (options_.window) {
+    view_.emplace(LiveViewOptions{options_.folder, top_view_axes(options_, vehicle_from_camera),
+                                  options_.estimator, options_.camera.width > 0 ? options_.camera.width : 640,
+                                  options_.camera.height > 0 ? options_.camera.height : 480});
+  }
   if (options_.ntp) {
     ntp_thread_ = std::jthread([this, config = *options_.ntp](const std::stop_token& stop) {
       const timesync::ChronyMonitor monitor(config);
@@ -118,9 +136,7 @@ Outputs::Outputs(const OutputOptions& options, FrameLog log, TrajectoryFiles fil
   }
 }
 
-Outputs::~Outputs() {
-  if (window_open_) cv::destroyWindow(kWindow);
-}
+Outputs::~Outputs() = default;
 
 std::string Outputs::ntp_state() const {
   std::lock_guard lock(ntp_mutex_);
@@ -141,8 +157,10 @@ void Outputs::on_pose(const PoseRecord& record) {
     truth_.push_back(*record.truth);
     estimate_with_truth_.push_back(pose);
   }
+  std::optional<Eigen::Isometry3d> wheel_pose;
   if (files_.wheels) {
-    if (auto wheel_pose = wheels_.add(record.odometry)) {
+    wheel_pose = wheels_.add(record.odometry);
+    if (wheel_pose) {
       files_.wheels->append(record.t_ns, *wheel_pose);
       wheel_path_.add(*wheel_pose);
     }
@@ -150,20 +168,21 @@ void Outputs::on_pose(const PoseRecord& record) {
   step_.add(static_cast<std::int64_t>(record.report.times.total_ms * 1e6));
   if (record.report.window.active)
     window_.add(static_cast<std::int64_t>(record.report.window.solve_ms * 1e6));
-  if (!record.overlay.empty()) {
+  if (!record.left_image.empty()) {
+    vo::draw_flow_overlay(record.left_image, record.report, overlay_);
     if (options_.overlay_folder) {
       char name[32];
       std::snprintf(name, sizeof name, "%06llu.png", static_cast<unsigned long long>(record.index));
-      if (!cv::imwrite((*options_.overlay_folder / name).string(), record.overlay) && !write_failed_) {
+      if (!cv::imwrite((*options_.overlay_folder / name).string(), overlay_) && !write_failed_) {
         spdlog::error("{}: cannot write", (*options_.overlay_folder / name).string());
         write_failed_ = true;
       }
     }
-    if (options_.window) {
-      cv::imshow(kWindow, record.overlay);
-      window_open_ = true;
-      cv::waitKey(1);
-    }
+  }
+  if (view_) {
+    const std::string time_health = options_.ntp ? ntp_state() : std::string();
+    view_->show(record, pose, record.left_image.empty() ? cv::Mat() : overlay_, wheel_pose, record.truth,
+                time_health);
   }
   console(record);
 }

@@ -1,7 +1,7 @@
 #pragma once
 // What ravon-vo writes and shows, on the pipeline's output thread: the per-frame CSV, the trajectory (TUM and
-// KITTI) and the wheel-odometry trajectory, flow-overlay PNGs, a live window, the console's progress bar
-// (finite sources) or status line (live ones), and at the end the top-view plot and the metrics.
+// KITTI) and the wheel-odometry trajectory, flow-overlay PNGs, the live view (live_view.hpp), the console's
+// progress bar (finite sources) or status line (live ones), and at the end the top-view plot and the metrics.
 #include <atomic>
 #include <filesystem>
 #include <mutex>
@@ -12,6 +12,8 @@
 
 #include "covariance_log.hpp"
 #include "frame_log.hpp"
+#include "hal/calibration.hpp"
+#include "live_view.hpp"
 #include "odometry_input/wheel_trajectory.hpp"
 #include "pipeline/latency_stats.hpp"
 #include "pipeline_run.hpp"
@@ -25,7 +27,8 @@ namespace ravon::apps {
 struct OutputOptions {
   std::filesystem::path folder;
   std::optional<std::filesystem::path> overlay_folder;
-  bool window = false;              // needs $DISPLAY
+  bool window = false;              // the live view; needs $DISPLAY
+  hal::CameraIntrinsics camera;     // the left camera's: the live view's field of view and first size
   std::size_t expected_frames = 0;  // 0: live, a status line instead of a progress bar
   TruthFrame truth_frame = TruthFrame::kVehicle;
   std::string description;
@@ -67,7 +70,8 @@ class Outputs final : public PoseSink {
   ThinnedPath estimate_path_, wheel_path_;        // for the top view of a run without ground truth
   pipeline::LatencyStats step_, window_;
   bool write_failed_ = false;
-  bool window_open_ = false;
+  cv::Mat overlay_;  // reused from frame to frame
+  std::optional<LiveView> view_;
   // The status line's window: poses and their inliers and wrong-flow tracks since it was last printed.
   std::int64_t status_since_ns_ = 0;
   int status_poses_ = 0;

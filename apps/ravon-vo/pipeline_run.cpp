@@ -13,7 +13,6 @@
 #include "real_time_pacer.hpp"
 #include "timesync/system_clock.hpp"
 #include "timesync/system_clock_step_detector.hpp"
-#include "vo/flow_overlay.hpp"
 #include "vo/stereo_odometry.hpp"
 
 namespace ravon::apps {
@@ -321,7 +320,8 @@ class Run {
           const hal::Image& image = item->frame->stereo.left.image;
           const cv::Mat left(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
                              image.stride());
-          vo::draw_flow_overlay(left, report, record.overlay);
+          left.copyTo(record.left_image);
+          record.report.tracks = report.tracks;
         }
         record.truth = item->frame->truth;
         record.device_ticks = item->frame->stereo.left.stamps.device.ticks;

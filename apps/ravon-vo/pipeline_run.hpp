@@ -62,7 +62,9 @@ struct RunOptions {
   std::optional<hal::StereoCalibration> calibration;
   vo::OdometryParams vo;
   vo::GateParams gate;
-  bool overlay = false;  // draw the flow overlay into each record
+  // Carry each frame's left image and tracks to the output stage, which draws the flow overlay there, off the
+  // VO's thread.
+  bool overlay = false;
 };
 
 // One pose, as the output stage sees it.
@@ -81,7 +83,7 @@ struct PoseRecord {
   odometry_input::FramePrior odometry;  // the prior built for this frame (or why there is none)
   bool vo_ok = false;
   int wrong_flow = 0;      // tracks the gate classified as wrong optical flow
-  vo::FrameReport report;  // without the per-track list
+  vo::FrameReport report;  // the per-track list only with RunOptions::overlay
   Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();   // world_from_camera (first frame)
   Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();  // world_from_vehicle (first frame)
   // The window estimator's covariances of the two poses (vo::StepResult), on frames it estimated.
@@ -91,7 +93,7 @@ struct PoseRecord {
   std::int64_t ingest_ns = 0;                       // the driver's receive, on the steady clock
   std::int64_t ingest_to_pose_ns = 0;               // from the driver's receive to the pose
   std::uint64_t dropped = 0;                        // frames the queues dropped so far
-  cv::Mat overlay;                                  // RunOptions::overlay, frames with images
+  cv::Mat left_image;                               // RunOptions::overlay, frames with images
 };
 
 class PoseSink {

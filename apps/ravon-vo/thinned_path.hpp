@@ -2,6 +2,7 @@
 // The poses of a run for its top view, thinned as the run grows: every stride-th pose, the stride doubling
 // whenever the path is full, so that its memory is bounded however long a live run lasts.
 #include <cstddef>
+#include <span>
 
 #include "trajectory_metrics.hpp"
 
@@ -21,9 +22,8 @@ class ThinnedPath {
     size_ = (size_ + 1) / 2;
     stride_ *= 2;
   }
-  eval::Trajectory poses() const {
-    return {poses_.begin(), poses_.begin() + static_cast<std::ptrdiff_t>(size_)};
-  }
+  eval::Trajectory poses() const { return {view().begin(), view().end()}; }
+  std::span<const Eigen::Isometry3d> view() const { return {poses_.data(), size_}; }
 
  private:
   static constexpr std::size_t kCapacity = 4096;

@@ -40,3 +40,12 @@ target_compile_definitions(ravon_vo_dds_odometry_tests PRIVATE RAVON_VO_BINARY="
 ravon_add_test(trajectory_metrics_tests SOURCES trajectory_metrics_test.cpp LINKS ravon_trajectory_tools)
 # The sweeps' oracle control.
 ravon_add_test(mask_oracle_tests SOURCES mask_oracle_test.cpp LINKS ravon_trajectory_tools)
+
+# The live view's parts (top view, status line, keys), and the window itself under Xvfb (skips without it).
+ravon_add_test(live_view_parts_tests SOURCES live_view_parts_test.cpp LINKS ravon_vo_app)
+find_package(X11 REQUIRED)
+ravon_add_test(ravon_vo_live_view_tests SOURCES ravon_vo_live_view_test.cpp
+  LINKS ravon::test_support X11::X11 opencv_imgcodecs LABELS display)
+add_dependencies(ravon_vo_live_view_tests ravon-vo)
+target_compile_definitions(ravon_vo_live_view_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
+  RAVON_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")

@@ -70,6 +70,31 @@ TEST(RavonVoPipeline, FiniteSourceLosesNothingAndGivesTheSamePosesWhateverTheQue
             0.02 * truth.translation().norm() + 0.02);
 }
 
+TEST(RavonVoPipeline, WithTheOverlayOnTheOutputStageGetsEachFramesLeftImageAndTracksToDrawIt) {
+  for (const bool overlay : {false, true}) {
+    pipeline::clear_stop_request();
+    auto setup = open_rig(rig::simulated_rig(small_world()));
+    ASSERT_TRUE(setup) << setup.error().message;
+    setup->options.max_frames = 5;
+    setup->options.overlay = overlay;
+    PoseCollector sink;
+    ASSERT_TRUE(run_pipeline(*setup->frames, &*setup->priors, setup->feed.get(), setup->options, sink));
+    ASSERT_EQ(sink.records.size(), 5u);
+    for (const PoseRecord& record : sink.records) {
+      if (!overlay) {
+        EXPECT_TRUE(record.left_image.empty());
+        EXPECT_TRUE(record.report.tracks.empty()) << "the per-track list travels only for the overlay";
+        continue;
+      }
+      EXPECT_EQ(record.left_image.size(), cv::Size(320, 240));
+      EXPECT_EQ(record.left_image.type(), CV_8UC1);
+      if (record.index > 0) {
+        EXPECT_GT(record.report.tracks.size(), 50u) << "frame " << record.index;
+      }
+    }
+  }
+}
+
 TEST(RavonVoPipeline, LiveSourceWithASlowLastStageDropsFramesAndCountsEachDrop) {
   pipeline::clear_stop_request();
   auto world = mocks::sim::SimWorld::create(small_world());
