@@ -1,4 +1,5 @@
-add_executable(ravon-clock-eval main.cpp synthetic_stream.cpp csv_stream.cpp stream_score.cpp)
+add_executable(ravon-clock-eval main.cpp synthetic_stream.cpp synthetic_report.cpp csv_stream.cpp csv_report.cpp
+                                stream_score.cpp)
 ravon_target_defaults(ravon-clock-eval)
 # GCC 12 reports a false "potential null pointer dereference" inside CLI11's header-only string splitting.
 set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -17,7 +17,10 @@ struct ClockSample {
 struct ClockStream {
   std::string name;
   std::vector<ClockSample> samples;
-  std::vector<std::size_t> reset_indices;  // samples at which the device clock restarted (synthetic only)
+  std::vector<std::size_t> reset_indices;  // samples at which the device clock restarted
+  // Whether reset_indices is the truth (synthetic streams). A CSV stream has no such truth: its recovery is
+  // scored from the resets the mapper detects.
+  bool reset_indices_are_truth = false;
 };
 
 }  // namespace ravon::clock_eval

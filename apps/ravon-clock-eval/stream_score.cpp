@@ -20,6 +20,15 @@ Percentiles percentiles_of(std::vector<double> values) {
   return out;
 }
 
+double median_of(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0 : values[values.size() / 2];
+}
+
+double worst_of(const std::vector<double>& values) {
+  return values.empty() ? 0 : *std::max_element(values.begin(), values.end());
+}
+
 namespace {
 
 constexpr std::int64_t kRecoveryNs = 3'000'000'000;
@@ -45,6 +54,7 @@ ResetRecovery recovery_after(const ClockStream& stream, const std::vector<double
   const std::size_t first_100us = any_over_100us ? last_over_100us + 1 : reset;
   if (first_1ms < next_reset) out.samples_to_1ms = first_1ms - reset + 1;
   if (first_100us < next_reset) {
+    out.samples_to_100us = first_100us - reset + 1;
     out.seconds_to_100us =
         static_cast<double>(stream.samples[first_100us].true_ns - stream.samples[reset].true_ns) * 1e-9;
   }
@@ -62,6 +72,7 @@ hal::Result<StreamScore> score_stream(const ClockStream& stream, const timesync:
   std::vector<double> scored_mapper;
   std::vector<double> scored_naive;
   std::size_t covered = 0;
+  std::vector<std::size_t> detected_resets;
   const std::int64_t first_true = stream.samples.front().true_ns;
   for (std::size_t i = 0; i < stream.samples.size(); ++i) {
     const ClockSample& s = stream.samples[i];
@@ -71,6 +82,7 @@ hal::Result<StreamScore> score_stream(const ClockStream& stream, const timesync:
       abs_error_us[i] = std::numeric_limits<double>::infinity();
       continue;
     }
+    if (mapped->has(timesync::MapFlag::kReset)) detected_resets.push_back(i);
     const double error_us = static_cast<double>(mapped->system.ns - s.true_ns) * 1e-3;
     abs_error_us[i] = std::abs(error_us);
     if (static_cast<double>(s.true_ns - first_true) * 1e-9 < skip_s) continue;
@@ -93,10 +105,12 @@ hal::Result<StreamScore> score_stream(const ClockStream& stream, const timesync:
           : static_cast<double>(covered) / static_cast<double>(score.scored_abs_error_us.size());
   score.outliers = mapper->statistics().outliers;
   score.resets = mapper->statistics().resets;
-  for (std::size_t r = 0; r < stream.reset_indices.size(); ++r) {
-    const std::size_t next =
-        r + 1 < stream.reset_indices.size() ? stream.reset_indices[r + 1] : stream.samples.size();
-    score.recoveries.push_back(recovery_after(stream, abs_error_us, stream.reset_indices[r], next));
+  score.beyond_slope_limit = mapper->statistics().beyond_slope_limit;
+  const std::vector<std::size_t>& resets =
+      stream.reset_indices_are_truth ? stream.reset_indices : detected_resets;
+  for (std::size_t r = 0; r < resets.size(); ++r) {
+    const std::size_t next = r + 1 < resets.size() ? resets[r + 1] : stream.samples.size();
+    score.recoveries.push_back(recovery_after(stream, abs_error_us, resets[r], next));
   }
   return score;
 }

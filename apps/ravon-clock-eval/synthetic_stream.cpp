@@ -6,7 +6,8 @@
 namespace ravon::clock_eval {
 
 std::vector<Variant> all_variants() {
-  return {Variant::kConstantSkew, Variant::kOutliers, Variant::kWrap32, Variant::kReset, Variant::kDrift};
+  return {Variant::kConstantSkew, Variant::kOutliers, Variant::kWrap32,
+          Variant::kReset,        Variant::kDrift,    Variant::kPanTilt};
 }
 
 std::string to_string(Variant variant) {
@@ -21,6 +22,8 @@ std::string to_string(Variant variant) {
       return "device-reset";
     case Variant::kDrift:
       return "skew-drift-20ppm";
+    case Variant::kPanTilt:
+      return "pan-tilt-100hz-us32";
   }
   return "unknown";
 }
@@ -31,20 +34,28 @@ ClockStream make_stream(Variant variant, const StreamShape& shape, std::uint64_t
   std::exponential_distribution<double> jitter(1.0 / shape.jitter_mean_s);
   std::bernoulli_distribution outlier(variant == Variant::kOutliers ? shape.outlier_share : 0.0);
   std::uniform_real_distribution<double> boot_draw(100.0, 1000.0);
+  constexpr double kUs32RangeS = 4294.967296;
+  std::uniform_real_distribution<double> free_running_draw(0.0, kUs32RangeS);
 
-  const double skew = skew_draw(random) * 1e-6;
+  const double drawn_skew_ppm = skew_draw(random);
+  const double skew = shape.skew_ppm.value_or(drawn_skew_ppm) * 1e-6;
   const double drift_rate = variant == Variant::kDrift ? shape.drift_ppm * 1e-6 / shape.duration_s : 0.0;
   const std::int64_t start_ns = 1'765'000'000'000'000'000;  // an arbitrary wall-clock instant
-  const bool wraps = variant == Variant::kWrap32;
-  // Seconds the device has been up when the stream starts; the wrap variant starts just before the wrap.
-  double device_at_start_s = wraps ? 4294.967296 - shape.wrap_at_s : boot_draw(random);
+  const bool us32 = variant == Variant::kWrap32 || variant == Variant::kPanTilt;
+  const double rate_hz = variant == Variant::kPanTilt ? shape.pan_tilt_rate_hz : shape.rate_hz;
+  // Seconds the device has been up when the stream starts; the wrap variant starts just before the wrap, the
+  // pan/tilt unit's free-running counter anywhere in its range.
+  double device_at_start_s = variant == Variant::kWrap32    ? kUs32RangeS - shape.wrap_at_s
+                             : variant == Variant::kPanTilt ? free_running_draw(random)
+                                                            : boot_draw(random);
   double device_epoch_t = 0;  // true time (s into the stream) at which device_at_start_s held
 
   ClockStream stream;
   stream.name = to_string(variant);
-  const auto count = static_cast<std::size_t>(shape.rate_hz * shape.duration_s);
+  stream.reset_indices_are_truth = true;
+  const auto count = static_cast<std::size_t>(rate_hz * shape.duration_s);
   for (std::size_t i = 0; i < count; ++i) {
-    const double t = static_cast<double>(i) / shape.rate_hz;
+    const double t = static_cast<double>(i) / rate_hz;
     if (variant == Variant::kReset && t >= shape.reset_at_s && device_epoch_t == 0) {
       stream.reset_indices.push_back(i);
       device_epoch_t = t;
@@ -57,7 +68,7 @@ ClockStream make_stream(Variant variant, const StreamShape& shape, std::uint64_t
     double delay_s = shape.latency_s + jitter(random);
     if (outlier(random)) delay_s += shape.outlier_delay_s;
     sample.arrival.ns = sample.true_ns + std::llround(delay_s * 1e9);
-    if (wraps) {
+    if (us32) {
       sample.device = hal::DeviceTime{static_cast<std::uint64_t>(std::floor(device_s * 1e6)) & 0xFFFF'FFFFULL,
                                       1'000'000, 32};
     } else {

@@ -22,7 +22,10 @@ if(ARAVIS_FOUND)
 endif()
 
 if(TARGET ravon-clock-eval)
-  add_test(NAME timesync_clock_eval_csv
-           COMMAND ${CMAKE_COMMAND} -DEVAL=$<TARGET_FILE:ravon-clock-eval> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/clock_eval_csv
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/clock_eval_csv.cmake)
+  foreach(check csv csv_header csv_counts counter_width slope_limit pan_tilt)
+    add_test(NAME timesync_clock_eval_${check}
+             COMMAND ${CMAKE_COMMAND} -DEVAL=$<TARGET_FILE:ravon-clock-eval>
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/clock_eval_${check}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/clock_eval/${check}.cmake)
+  endforeach()
 endif()

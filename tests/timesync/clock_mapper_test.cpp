@@ -49,6 +49,35 @@ TEST(ClockMapper, FollowsOffsetAndSkewOfAFastDevice) {
   // Naive arrival stamping would be off by the jitter (mean 2 ms); the mapper must be far inside that.
   EXPECT_LT(worst_after_20s, 200'000);
   EXPECT_EQ(mapper.statistics().resets, 0u);
+  EXPECT_EQ(mapper.statistics().beyond_slope_limit, 0u);
+}
+
+// The skew limit is envelope.max_abs_slope (500 ppm by default): a device beyond it is counted, and maps
+// well once the limit is raised above its skew.
+TEST(ClockMapper, CountsSamplesBeyondTheSlopeLimitAndMapsWithinARaisedOne) {
+  for (const double skew_ppm : {+600.0, -600.0}) {
+    for (const double limit : {500e-6, 1000e-6}) {
+      SCOPED_TRACE(::testing::Message() << "skew " << skew_ppm << " ppm, limit " << limit * 1e6 << " ppm");
+      ClockMapperConfig config;
+      config.transport_latency_ns = kLatencyNs;
+      config.envelope.max_abs_slope = limit;
+      auto mapper = ClockMapper::create(config);
+      ASSERT_TRUE(mapper) << mapper.error().message;
+      ScriptedClock clock(skew_ppm, 12);
+      std::int64_t worst_after_20s = 0;
+      for (int i = 0; i < 30 * 40; ++i) {
+        const ScriptedSample s = clock.next();
+        const MappedTime m = feed(*mapper, s);
+        if (i >= 30 * 20) worst_after_20s = std::max(worst_after_20s, std::abs(error_ns(m, s)));
+      }
+      if (limit < std::abs(skew_ppm) * 1e-6) {
+        EXPECT_GT(mapper->statistics().beyond_slope_limit, 30u * 20);
+      } else {
+        EXPECT_EQ(mapper->statistics().beyond_slope_limit, 0u);
+        EXPECT_LT(worst_after_20s, 200'000);
+      }
+    }
+  }
 }
 
 TEST(ClockMapper, IsNotReadyBeforeItHasLearnt) {

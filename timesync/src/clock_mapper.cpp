@@ -136,6 +136,7 @@ hal::Result<MappedTime> ClockMapper::update(const hal::DeviceTime& device, const
 
   outliers_since_x_.reset();
   envelope_.add(x, y);
+  if (envelope_.slope_beyond_limit()) ++statistics_.beyond_slope_limit;
   ++learnt_in_epoch_;
   last_x_ = x;
   return mapped(x, 0);

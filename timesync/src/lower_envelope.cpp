@@ -23,6 +23,7 @@ void LowerEnvelope::clear(double held_slope, bool slope_known) {
   held_slope_ = std::clamp(held_slope, -config_.max_abs_slope, config_.max_abs_slope);
   slope_known_ = slope_known;
   slope_from_hull_ = false;
+  slope_beyond_limit_ = false;
   slope_ = held_slope_;
   line_y_ = 0;
   line_x_ = 0;
@@ -55,6 +56,7 @@ void LowerEnvelope::add(std::int64_t x, std::int64_t y) {
 void LowerEnvelope::refit() {
   const bool hold = slope_known_ && span_ns() < config_.min_hull_span_ns;
   slope_from_hull_ = !hold && count_ >= 2 && fit_hull();
+  slope_beyond_limit_ = !hold && count_ >= 2 && !slope_from_hull_ && span_ns() >= config_.min_hull_span_ns;
   if (!slope_from_hull_) {
     fit_held_slope(slope_known_ ? held_slope_ : 0.0);
     if (config_.estimate == EnvelopeEstimate::kPosteriorMean && count_ > 1) {

@@ -24,6 +24,7 @@ namespace ravon::timesync {
 
 struct ClockMapperConfig {
   std::int64_t transport_latency_ns = 0;  // constant part of (arrival - sampling), calibrated per device
+  // The estimator, with the largest skew it accepts (envelope.max_abs_slope, 500 ppm by default).
   LowerEnvelopeConfig envelope;
   // An arrival this much later than the envelope predicts is an outlier: mapped, but not learnt from.
   std::int64_t outlier_threshold_ns = 10'000'000;
@@ -62,6 +63,8 @@ struct ClockMapperStatistics {
   std::uint64_t outliers = 0;
   std::uint64_t resets = 0;
   std::uint64_t clock_steps = 0;
+  // Samples learnt while the window's skew lay beyond envelope.max_abs_slope: mapped with a growing error.
+  std::uint64_t beyond_slope_limit = 0;
 };
 
 class ClockMapper {

@@ -33,6 +33,8 @@ struct LowerEnvelopeConfig {
   std::int64_t merge_ns = 20'000'000;
   std::int64_t min_hull_span_ns = 10'000'000'000;
   EnvelopeEstimate estimate = EnvelopeEstimate::kPosteriorMean;
+  // The largest |skew| the fit accepts. A hull beyond it is refused (the fit falls back to a held or zero
+  // slope, and the error grows with the skew), so a device outside it must raise it.
   double max_abs_slope = 500e-6;
   double held_slope_uncertainty = 2e-6;  // of a skew carried over a re-initialisation
 };
@@ -53,6 +55,9 @@ class LowerEnvelope {
   // True while the slope comes from the hull, false while a held (or zero) slope is used.
   bool slope_from_hull() const { return slope_from_hull_; }
   bool slope_known() const { return slope_known_; }
+  // True when the last refit refused the hull's slope as beyond max_abs_slope over a window spanning at
+  // least min_hull_span_ns (a shorter hull's slope is mostly jitter).
+  bool slope_beyond_limit() const { return slope_beyond_limit_; }
 
   double evaluate(std::int64_t x) const { return line_y_ + slope_ * static_cast<double>(x - line_x_); }
   double slope() const { return slope_; }
@@ -81,6 +86,7 @@ class LowerEnvelope {
   double held_slope_ = 0;
   bool slope_known_ = false;
   bool slope_from_hull_ = false;
+  bool slope_beyond_limit_ = false;
   double slope_ = 0;
   double line_y_ = 0;
   std::int64_t line_x_ = 0;

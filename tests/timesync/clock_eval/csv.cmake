@@ -1,0 +1,27 @@
+# ravon-clock-eval's CSV path end to end: write the synthetic streams as CSV, score them back from the files,
+# and refuse a malformed file with its name and line. Run with -DEVAL=<ravon-clock-eval> -DWORK=<folder>.
+include(${CMAKE_CURRENT_LIST_DIR}/fields.cmake)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+clock_eval(ignored --write-csv ${WORK})
+clock_eval(table --csv ${WORK}/constant-skew.csv --csv ${WORK}/device-reset.csv)
+# One row per file: name, then p50, p99 and max of the mapper, p99 and max of naive stamping, and the counts.
+foreach(name constant-skew device-reset)
+  clock_eval_row("${table}" ${name}.csv row)
+  list(LENGTH row columns)
+  if(NOT columns EQUAL 10)
+    message(FATAL_ERROR "the row of ${name}.csv has ${columns} columns, not 10:\n${table}")
+  endif()
+endforeach()
+file(WRITE ${WORK}/bad.csv "# device_ns,host_ns,true_ns\n1,2,3\n4,x,6\n")
+execute_process(COMMAND ${EVAL} --csv ${WORK}/bad.csv RESULT_VARIABLE refused OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(refused EQUAL 0 OR NOT "${out}${err}" MATCHES "bad\\.csv:3: expected")
+  message(FATAL_ERROR "a malformed line was not refused by file and line (exit ${refused}):\n${out}${err}")
+endif()
+file(WRITE ${WORK}/narrow.csv "4294967296,2,3\n")
+execute_process(COMMAND ${EVAL} --csv ${WORK}/narrow.csv --ticks-per-second 1000000 --counter-bits 32
+                RESULT_VARIABLE refused OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(refused EQUAL 0 OR NOT "${out}${err}" MATCHES "narrow\\.csv:1: device stamp 4294967296 does not fit the declared 32-bit counter")
+  message(FATAL_ERROR "a stamp wider than the declared counter was not refused (exit ${refused}):\n${out}${err}")
+endif()
+file(REMOVE_RECURSE ${WORK})
