@@ -1,4 +1,5 @@
-# ravon::dds: Cyclone DDS transport of odometry, VO poses and status between the vehicle's computers.
+# ravon::dds: Cyclone DDS transport of odometry, VO poses, status and the local map between the vehicle's
+# computers.
 # The message types mirror ROS 2's (README.md); idlc compiles them into C in the build.
 find_package(CycloneDDS REQUIRED)
 
@@ -28,5 +29,8 @@ ravon_add_library(NAME dds FOLDER ${CMAKE_CURRENT_SOURCE_DIR} SOURCES
   src/stream_gap_detector.cpp
   src/odometry_publisher.cpp
   src/odometry_subscriber.cpp
-  src/vo_publisher.cpp)
+  src/vo_publisher.cpp
+  src/occupancy_grid.cpp
+  src/occupancy_grid_conversion.cpp
+  src/occupancy_grid_publisher.cpp)
 target_link_libraries(ravon_dds PUBLIC ravon::hal ravon_dds_idl CycloneDDS::ddsc)

@@ -1,8 +1,10 @@
 # Cyclone DDS transport: conversions, every type through a real participant on loopback, and
 # ravon-odom-node in a child process. The DDS tests read drivers/dds/config/loopback.xml.
-ravon_add_test(dds_conversion_tests SOURCES conversion_test.cpp stream_gap_detector_test.cpp LINKS ravon::dds)
+ravon_add_test(dds_conversion_tests SOURCES conversion_test.cpp stream_gap_detector_test.cpp
+               occupancy_grid_conversion_test.cpp LINKS ravon::dds)
 
-ravon_add_test(dds_loopback_tests SOURCES round_trip_test.cpp LINKS ravon::dds ravon::timesync LABELS threaded)
+ravon_add_test(dds_loopback_tests SOURCES round_trip_test.cpp occupancy_grid_test.cpp LINKS ravon::dds ravon::timesync
+               LABELS threaded)
 
 ravon_add_test(dds_two_process_tests SOURCES two_process_test.cpp child_process.cpp LINKS ravon::dds ravon::timesync
                LABELS threaded)

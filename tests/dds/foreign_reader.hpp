@@ -15,7 +15,7 @@ using drivers::dds::QosPtr;
 using drivers::dds::Topic;
 using drivers::dds::TopicMessage;
 
-enum class Ros2Reader { kDefault, kSensorData, kKeepAllFull };
+enum class Ros2Reader { kDefault, kSensorData, kKeepAllFull, kMap };
 
 inline std::string name_of(Ros2Reader kind) {
   switch (kind) {
@@ -25,6 +25,8 @@ inline std::string name_of(Ros2Reader kind) {
       return "SensorData";
     case Ros2Reader::kKeepAllFull:
       return "KeepAllFull";
+    case Ros2Reader::kMap:
+      return "Map";
   }
   return "?";
 }
@@ -46,6 +48,12 @@ inline QosPtr reader_qos(Ros2Reader kind) {
       dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
       dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
       dds_qset_resource_limits(qos.get(), 10, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+      break;
+    case Ros2Reader::kMap:
+      // rclcpp::QoS(1).transient_local().reliable(), as nav2 subscribes to its maps.
+      dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
       break;
   }
   return qos;

@@ -1,7 +1,8 @@
 // Every ravon writer against the two readers a ROS 2 node makes, each on a participant of its own on
 // loopback: the default QoS (reliable, volatile, keep-last 10) and rclcpp::SensorDataQoS() (best-effort,
 // volatile, keep-last 5). Both must match and receive; and a reliable reader that stops taking samples must
-// not hold the writer up.
+// not hold the writer up. The local map must also reach a transient-local map reader (nav2's) that joins
+// late.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,11 +13,14 @@
 #include <thread>
 #include <vector>
 
+#include "drivers/dds/occupancy_grid_conversion.hpp"
+#include "drivers/dds/occupancy_grid_publisher.hpp"
 #include "drivers/dds/odometry_publisher.hpp"
 #include "drivers/dds/ros_time.hpp"
 #include "drivers/dds/vo_publisher.hpp"
 #include "foreign_reader.hpp"
 #include "loopback.hpp"
+#include "occupancy_grid_pattern.hpp"
 
 namespace ravon::drivers::dds {
 namespace {
@@ -65,6 +69,23 @@ TEST_F(Participants, EveryProfileIsReliableKeepLastWithABoundedBlockingTime) {
     EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
     EXPECT_GE(depth, 10);
   }
+}
+
+TEST_F(Participants, TheMapProfileIsReliableTransientLocalKeepLastOne) {
+  const QosPtr qos = make_qos(QosProfile::kMap);
+  dds_reliability_kind_t reliability{};
+  dds_duration_t max_blocking = 0;
+  ASSERT_TRUE(dds_qget_reliability(qos.get(), &reliability, &max_blocking));
+  EXPECT_EQ(reliability, DDS_RELIABILITY_RELIABLE);
+  EXPECT_EQ(max_blocking, std::chrono::nanoseconds(kMaxBlockingTime).count());
+  dds_durability_kind_t durability{};
+  ASSERT_TRUE(dds_qget_durability(qos.get(), &durability));
+  EXPECT_EQ(durability, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_history_kind_t history{};
+  std::int32_t depth = 0;
+  ASSERT_TRUE(dds_qget_history(qos.get(), &history, &depth));
+  EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
+  EXPECT_EQ(depth, 1);
 }
 
 class Ros2ReaderMatches : public Participants, public ::testing::WithParamInterface<Ros2Reader> {};
@@ -143,9 +164,54 @@ TEST_P(Ros2ReaderMatches, TheTimeHealth) {
   EXPECT_EQ(reader.incompatible_qos(), 0u);
 }
 
+TEST_P(Ros2ReaderMatches, TheLocalMap) {
+  const std::string topic = private_topic("/local_map");
+  auto publisher = OccupancyGridPublisher::create(*writers, {topic}).value();
+  ForeignReader<OccupancyGridMsg> reader(*readers, topic, GetParam());
+  const OccupancyGridMessage grid = dds_testing::known_grid();
+  EXPECT_GT(publish_until_received(
+                reader, [&] { return publisher.publish(grid).has_value(); },
+                [&](const OccupancyGridMsg& got) {
+                  ASSERT_EQ(got.data._length, grid.cells.size());
+                  EXPECT_EQ(got.data._buffer[2], kOccupiedCell);
+                }),
+            0u)
+      << "nothing received";
+  EXPECT_EQ(reader.incompatible_qos(), 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothKinds, Ros2ReaderMatches,
                          ::testing::Values(Ros2Reader::kDefault, Ros2Reader::kSensorData),
                          [](const auto& param_info) { return dds_testing::name_of(param_info.param); });
+
+// As nav2 subscribes to a map: transient-local, so that it gets the newest grid written before it joined.
+TEST_F(Participants, ANav2MapReaderThatJoinsLateGetsTheNewestGrid) {
+  const std::string topic = private_topic("/local_map_late");
+  auto publisher = OccupancyGridPublisher::create(*writers, {topic}).value();
+  OccupancyGridMessage grid = dds_testing::known_grid();
+  ASSERT_TRUE(publisher.publish(grid));
+  grid.stamp_ns += 100'000'000;
+  grid.cells[0] = kOccupiedCell;
+  ASSERT_TRUE(publisher.publish(grid));
+
+  ForeignReader<OccupancyGridMsg> reader(*readers, topic, Ros2Reader::kMap);
+  std::vector<OccupancyGridMessage> received;
+  const auto take = [&] {
+    reader.take(
+        [&](const OccupancyGridMsg& got) { received.push_back(occupancy_grid_from_ros(got).value()); });
+  };
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (received.empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(1ms);
+    take();
+  }
+  std::this_thread::sleep_for(100ms);
+  take();
+  ASSERT_EQ(received.size(), 1u) << "only the newest grid is kept for a reader to come";
+  EXPECT_EQ(received[0].stamp_ns, grid.stamp_ns);
+  EXPECT_EQ(received[0].cells, grid.cells);
+  EXPECT_EQ(reader.incompatible_qos(), 0u);
+}
 
 // Writes `count` odometry samples as fast as it can, timing each write; `live` takes after every write.
 struct Writes {

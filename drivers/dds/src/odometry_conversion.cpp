@@ -14,8 +14,6 @@ namespace {
 // Rows/columns of (x, y, yaw) in ROS 2's (x, y, z, rot x, rot y, rot z).
 constexpr std::array<std::size_t, 3> kPlanarToRos{0, 1, 5};
 constexpr std::array<std::size_t, 3> kUnobservedRos{2, 3, 4};
-// A unit quaternion about z has |x|, |y| at rounding level; more than this is a tilted pose.
-constexpr double kPlanarTolerance = 1e-6;
 
 std::array<double, 9> symmetric_floored(const std::array<double, 9>& c) {
   std::array<double, 9> out = c;

@@ -15,6 +15,10 @@ QosPtr make_qos(QosProfile profile) {
       dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, kStatusHistoryDepth);
       dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       break;
+    case QosProfile::kMap:
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, kMapHistoryDepth);
+      dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
   }
   return qos;
 }

@@ -4,6 +4,7 @@
 #include "builtin_interfaces/msg/Time.h"
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.h"
 #include "geometry_msgs/msg/TransformStamped.h"
+#include "nav_msgs/msg/OccupancyGrid.h"
 #include "nav_msgs/msg/Odometry.h"
 #include "ravon_msgs/msg/TimeHealth.h"
 #include "ravon_msgs/msg/VoStatus.h"
@@ -17,6 +18,7 @@ using HeaderMsg = std_msgs_msg_dds__Header_;
 using PoseWithCovarianceMsg = geometry_msgs_msg_dds__PoseWithCovariance_;
 using PoseWithCovarianceStampedMsg = geometry_msgs_msg_dds__PoseWithCovarianceStamped_;
 using OdometryMsg = nav_msgs_msg_dds__Odometry_;
+using OccupancyGridMsg = nav_msgs_msg_dds__OccupancyGrid_;
 using VoStatusMsg = ravon_msgs_msg_dds__VoStatus_;
 using TimeHealthMsg = ravon_msgs_msg_dds__TimeHealth_;
 using TransformStampedMsg = geometry_msgs_msg_dds__TransformStamped_;
@@ -33,6 +35,10 @@ struct MessageDescriptor<PoseWithCovarianceStampedMsg> {
 template <>
 struct MessageDescriptor<OdometryMsg> {
   static constexpr const dds_topic_descriptor_t* value = &nav_msgs_msg_dds__Odometry__desc;
+};
+template <>
+struct MessageDescriptor<OccupancyGridMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &nav_msgs_msg_dds__OccupancyGrid__desc;
 };
 template <>
 struct MessageDescriptor<VoStatusMsg> {

@@ -13,6 +13,8 @@ struct Quaternion {
 
 // How far from 1 the norm of a received orientation may be.
 inline constexpr double kUnitQuaternionTolerance = 1e-6;
+// A unit quaternion about z has |x|, |y| at rounding level; more than this is a tilted pose.
+inline constexpr double kPlanarTolerance = 1e-6;
 
 Quaternion quaternion_from_yaw(double yaw);
 double yaw_from_quaternion(const Quaternion& q);

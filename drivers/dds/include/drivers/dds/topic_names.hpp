@@ -13,6 +13,7 @@ inline constexpr std::string_view kVoOdometryTopic = "/vo/odom";
 inline constexpr std::string_view kVoStatusTopic = "/vo/status";
 inline constexpr std::string_view kTimeHealthTopic = "/time_health";
 inline constexpr std::string_view kTfTopic = "/tf";
+inline constexpr std::string_view kLocalMapTopic = "/local_map";
 
 // "/vo/odom" -> "rt/vo/odom". Refuses names that are not absolute ROS 2 names (a leading '/', then
 // '/'-separated tokens of letters, digits and '_', none starting with a digit or empty).
