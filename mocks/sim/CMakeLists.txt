@@ -9,6 +9,7 @@ ravon_add_library(NAME mocks_sim FOLDER ${PROJECT_SOURCE_DIR}/mocks SOURCES
   disturbers.cpp
   flow_truth.cpp
   gl_context.cpp
+  obstacle_truth.cpp
   primitives.cpp
   renderer.cpp
   scene.cpp

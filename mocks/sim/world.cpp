@@ -52,6 +52,7 @@ hal::RigidTransform to_rigid_transform(const Eigen::Isometry3d& pose) {
 struct SimWorld::Internals {
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<Disturbers> disturbers;
+  Mesh scenery;  // kept after the upload, for obstacle_truth.cpp
   std::unique_ptr<SensorModel> sensor;
   Distortion distortion;
   // Per-frame work buffers, canvas size; allocated once.
@@ -129,6 +130,7 @@ hal::Result<std::unique_ptr<SimWorld>> SimWorld::create(const SimConfig& config)
   auto renderer = Renderer::create(meshes, in.distortion.canvas_width(), in.distortion.canvas_height());
   if (!renderer) return tl::unexpected(renderer.error());
   in.renderer = std::move(*renderer);
+  in.scenery = std::move(meshes.scenery);
 
   const std::size_t canvas = static_cast<std::size_t>(in.distortion.canvas_width()) *
                              static_cast<std::size_t>(in.distortion.canvas_height());
@@ -138,6 +140,14 @@ hal::Result<std::unique_ptr<SimWorld>> SimWorld::create(const SimConfig& config)
   if (config.sensor.motion_blur_samples > 1)
     for (auto& sum : in.blur_sum) sum.resize(canvas);
   return world;
+}
+
+const Mesh& SimWorld::scenery() const {
+  return internals_->scenery;
+}
+
+const std::vector<MovingMesh>& SimWorld::disturber_meshes() const {
+  return internals_->disturbers->meshes();
 }
 
 Eigen::Isometry3d SimWorld::world_from_left_at(std::int64_t true_ns) const {

@@ -28,6 +28,9 @@
 
 namespace ravon::mocks::sim {
 
+struct Mesh;        // mocks/sim/mesh.hpp, private to the library
+struct MovingMesh;  // mocks/sim/renderer.hpp, private to the library
+
 struct GroundTruthFrame {
   std::uint64_t index = 0;   // frame number, also StereoFrame::sequence and the cameras' frame_id
   std::int64_t true_ns = 0;  // the exposure's middle
@@ -66,6 +69,10 @@ class SimWorld {
   const Trajectory& trajectory() const { return trajectory_; }
   const WheelSimulator& wheels() const { return wheels_; }
   const DeviceClock& camera_clock() const { return camera_clock_; }
+  // What the ground truth of obstacle_truth.hpp is built from, inside the library: the static scenery in the
+  // world frame and the disturbers' meshes in their object frames (MovingMesh::id is DisturberState::id).
+  const Mesh& scenery() const;
+  const std::vector<MovingMesh>& disturber_meshes() const;
 
   std::size_t frame_count() const { return frame_true_ns_.size(); }
   std::int64_t frame_true_ns(std::size_t index) const { return frame_true_ns_[index]; }
