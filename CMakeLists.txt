@@ -25,6 +25,7 @@ find_package(tl-expected REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(octomap 1.9 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 enable_testing()

@@ -24,3 +24,4 @@ ravon_add_library(NAME vo SOURCES
 target_link_libraries(ravon_vo PUBLIC ravon::hal Eigen3::Eigen opencv_core opencv_imgproc opencv_video
   opencv_calib3d
   Ceres::ceres)
+add_subdirectory(local_map)
