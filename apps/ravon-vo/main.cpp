@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <opencv2/core/utility.hpp>
 #include <optional>
 #include <string>
 
+#include "map_stage.hpp"
 #include "outputs.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "rig/simulated_rig.hpp"
@@ -28,7 +30,8 @@ int main(int argc, char** argv) {
   double disturbers = 0;
   int threads = 1;
   std::size_t max_frames = 0, queue_capacity = 4;
-  bool no_display = false, no_publish = false, real_time = false;
+  bool no_display = false, no_publish = false, real_time = false, map = false;
+  double map_png_every_s = 0;
   std::optional<vo::Estimator> estimator;
   auto* config =
       app.add_option("--config", config_file, "rig file (apps/rig/examples/{sim,bench,vehicle}.yaml)")
@@ -87,6 +90,15 @@ int main(int argc, char** argv) {
       "do not publish over DDS. By default, as a ROS 2 odometry node does, every pose goes out as "
       "nav_msgs/Odometry on /vo/odom and as the transform odom -> base_link on /tf, and the state "
       "as ravon_msgs/VoStatus on /vo/status (names from the rig's dds section; drivers/dds/README.md)");
+  app.add_flag("--map", map,
+               "build the local obstacle map beside the VO, on a thread of its own (also the rig's "
+               "map.enabled): map.csv per update and map_final.png in --output, the grid as "
+               "nav_msgs/OccupancyGrid on /local_map (the rig's dds.map_topic) unless --no-publish");
+  app.add_option("--map-png-every", map_png_every_s,
+                 "with --map: write the map's top view map_<frame>.png to --output every this many seconds "
+                 "(0: only map_final.png)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   cv::setNumThreads(threads);
   pipeline::install_stop_handlers();
@@ -168,22 +180,47 @@ int main(int argc, char** argv) {
   }
   apps::PoseSink& sink = publication ? static_cast<apps::PoseSink&>(*publication) : **outputs;
 
+  std::unique_ptr<apps::MapStage> map_stage;
+  if (map || rig.map.enabled) {
+    std::optional<drivers::dds::OccupancyGridPublisher> map_publisher;
+    if (rig.dds.publish && !no_publish) {
+      auto opened = apps::open_map_publisher(*setup, rig.dds);
+      if (opened) {
+        map_publisher.emplace(std::move(*opened));
+        spdlog::info("publishing the local map on {}", rig.dds.map_topic);
+      } else {
+        spdlog::warn("not publishing the local map: {}", opened.error().message);
+      }
+    }
+    auto opened = apps::MapStage::open({rig.map.params, output_dir, map_png_every_s, rig.dds.odom_frame},
+                                       setup->geometry, std::move(map_publisher));
+    if (!opened) {
+      spdlog::error("{}", opened.error().message);
+      return 1;
+    }
+    map_stage = std::move(*opened);
+  }
+
   apps::RunOptions& options = setup->options;
   options.queue_capacity = queue_capacity;
   options.max_frames = max_frames;
   options.overlay = !overlay_dir.empty() || display;
+  options.tap = map_stage.get();
   auto summary =
       apps::run_pipeline(frames, setup->priors ? &*setup->priors : nullptr, setup->feed.get(), options, sink);
   if (setup->feed) setup->feed->stop();
+  const std::optional<apps::MapReport> map_report =
+      map_stage ? std::optional(map_stage->finish()) : std::nullopt;
   if (!summary) {
     spdlog::error("{}", summary.error().message);
     return 1;
   }
   const bool written = (*outputs)->finish(*summary);
   if (publication) std::printf("%s\n", apps::format(publication->report()).c_str());
+  if (map_report) std::printf("%s\n", apps::format(*map_report).c_str());
   if (summary->error) {
     spdlog::error("{}", summary->error->message);
     return 1;
   }
-  return written ? 0 : 1;
+  return written && !(map_report && map_report->write_failed) ? 0 : 1;
 }

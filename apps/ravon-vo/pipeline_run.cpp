@@ -334,6 +334,7 @@ class Run {
       }
       record.camera_pose = pose;
       record.vehicle_pose = vehicle_from_camera * pose * camera_from_vehicle;
+      if (options_.tap != nullptr && record.vo_ok) options_.tap->on_step(*odometry, record);
       record.ingest_ns = item->ingest_ns;
       record.ingest_to_pose_ns = steady_ns() - item->ingest_ns;
       if (live_) record.exposure_to_pose_ns = timesync::system_now().ns - item->t_ns;

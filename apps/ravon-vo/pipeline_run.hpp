@@ -38,6 +38,16 @@
 
 namespace ravon::apps {
 
+struct PoseRecord;
+
+// Sees the VO after each step that succeeded, on the VO's thread (the local map's mailbox, map_stage.hpp):
+// it must return quickly and keep nothing of `odometry` beyond the call.
+class StereoTap {
+ public:
+  virtual ~StereoTap() = default;
+  virtual void on_step(const vo::StereoOdometry& odometry, const PoseRecord& record) = 0;
+};
+
 struct RunOptions {
   std::size_t queue_capacity = 4;
   // Live sources: a receive that waits this long without a pair is one camera-lost placeholder frame.
@@ -65,6 +75,7 @@ struct RunOptions {
   // Carry each frame's left image and tracks to the output stage, which draws the flow overlay there, off the
   // VO's thread.
   bool overlay = false;
+  StereoTap* tap = nullptr;  // null: none; must outlive the run
 };
 
 // One pose, as the output stage sees it.

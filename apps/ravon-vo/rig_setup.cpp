@@ -89,6 +89,7 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
   auto probe = vo::StereoOdometry::create(calibration, rig.vo);
   if (!probe) return tl::unexpected(probe.error());
   setup.vehicle_from_camera = probe->vehicle_from_camera();
+  setup.geometry = probe->geometry();
   options.calibration = calibration;
 
   if (dds_odometry_topic) {
@@ -120,14 +121,28 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
   return setup;
 }
 
+namespace {
+
+hal::Status ensure_participant(Setup& setup) {
+  if (setup.participant) return {};
+  auto participant = drivers::dds::Participant::create();
+  if (!participant) return tl::unexpected(participant.error());
+  setup.participant.emplace(std::move(*participant));
+  return {};
+}
+
+}  // namespace
+
 hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig::DdsConfig& dds) {
-  if (!setup.participant) {
-    auto participant = drivers::dds::Participant::create();
-    if (!participant) return tl::unexpected(participant.error());
-    setup.participant.emplace(std::move(*participant));
-  }
+  if (auto made = ensure_participant(setup); !made) return tl::unexpected(made.error());
   return drivers::dds::VoPublisher::create(
       *setup.participant, {dds.vo_topic, dds.status_topic, dds.tf_topic, {dds.odom_frame, dds.base_frame}});
+}
+
+hal::Result<drivers::dds::OccupancyGridPublisher> open_map_publisher(Setup& setup,
+                                                                     const rig::DdsConfig& dds) {
+  if (auto made = ensure_participant(setup); !made) return tl::unexpected(made.error());
+  return drivers::dds::OccupancyGridPublisher::create(*setup.participant, {dds.map_topic});
 }
 
 }  // namespace ravon::apps

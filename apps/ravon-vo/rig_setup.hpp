@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "drivers/dds/occupancy_grid_publisher.hpp"
 #include "drivers/dds/participant.hpp"
 #include "drivers/dds/vo_publisher.hpp"
 #include "frame_source.hpp"
@@ -26,6 +27,7 @@ struct Setup {
   std::unique_ptr<odometry_input::OdometryFeed> feed;  // null: no odometry
   std::optional<odometry_input::PriorBuilder> priors;
   Eigen::Isometry3d vehicle_from_camera = Eigen::Isometry3d::Identity();  // of the rectified left camera
+  vo::StereoGeometry geometry;  // the rectified pair's, as the VO sees it
   RunOptions options;
 };
 
@@ -50,5 +52,7 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig,
 // The publisher of the rig's dds section, on the setup's participant (made here when the odometry did not
 // need one).
 hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig::DdsConfig& dds);
+// The local map's publisher (dds.map_topic), on the same participant.
+hal::Result<drivers::dds::OccupancyGridPublisher> open_map_publisher(Setup& setup, const rig::DdsConfig& dds);
 
 }  // namespace ravon::apps

@@ -11,8 +11,9 @@ add_library(
   src/time_section.cpp
   src/vo_section.cpp
   src/dds_section.cpp
+  src/map_section.cpp
   src/simulated_rig.cpp)
 add_library(ravon::rig ALIAS ravon_rig)
 target_include_directories(ravon_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ravon_rig PUBLIC yaml-cpp ravon::hal ravon::aravis ravon::can ravon::vo ravon::timesync ravon::mocks)
+target_link_libraries(ravon_rig PUBLIC yaml-cpp ravon::hal ravon::aravis ravon::can ravon::vo ravon::vo_local_map ravon::timesync ravon::mocks)
 ravon_target_defaults(ravon_rig)

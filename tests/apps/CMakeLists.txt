@@ -49,3 +49,9 @@ ravon_add_test(ravon_vo_live_view_tests SOURCES ravon_vo_live_view_test.cpp
 add_dependencies(ravon_vo_live_view_tests ravon-vo)
 target_compile_definitions(ravon_vo_live_view_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+
+# ravon-vo --map end to end: map.csv, the top view, and the grid on /local_map over DDS on loopback.
+ravon_add_test(ravon_vo_map_tests SOURCES ravon_vo_map_test.cpp LINKS ravon::dds ravon::test_support opencv_imgcodecs
+  LABELS threaded)
+add_dependencies(ravon_vo_map_tests ravon-vo)
+target_compile_definitions(ravon_vo_map_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")

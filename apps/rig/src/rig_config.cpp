@@ -124,6 +124,7 @@ hal::Result<RigConfig> parse_rig(std::string_view text, std::string file_name,
   detail::read_vo(top.section("vo"), rig.vo);
   detail::read_filter(top.section("filter"), rig.filter);
   detail::read_dds(top.section("dds"), rig.dds);
+  detail::read_map(top.section("map"), rig.map);
   top.finish();
   if (errors->empty()) check_combination(top, rig);
   if (!errors->empty()) return hal::make_error(hal::ErrorCode::kConfig, errors->joined());

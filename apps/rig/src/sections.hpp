@@ -25,5 +25,6 @@ void read_time(YamlSection section, TimeConfig& time);
 void read_vo(YamlSection section, vo::OdometryParams& params);
 void read_filter(YamlSection section, FilterConfig& filter);
 void read_dds(YamlSection section, DdsConfig& dds);
+void read_map(YamlSection section, MapConfig& map);
 
 }  // namespace ravon::rig::detail

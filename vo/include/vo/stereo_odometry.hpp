@@ -65,6 +65,9 @@ class StereoOdometry {
 
   const FrameReport& report() const { return report_; }
   const StereoGeometry& geometry() const { return rectifier_.geometry(); }
+  // The last step's rectified images (brightness-matched to the keyframe), valid until the next step.
+  const cv::Mat& rectified_left() const { return left_; }
+  const cv::Mat& rectified_right() const { return right_; }
   const Eigen::Isometry3d& camera_pose() const { return camera_pose_; }
   const Eigen::Isometry3d& vehicle_from_camera() const { return vehicle_from_camera_; }
   // The filter is not owned and must outlive the odometry; null removes it.

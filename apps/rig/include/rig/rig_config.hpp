@@ -15,6 +15,7 @@
 #include "drivers/can/wheel_geometry.hpp"
 #include "hal/geometry.hpp"
 #include "hal/result.hpp"
+#include "local_map/params.hpp"
 #include "mocks/sim/config.hpp"
 #include "timesync/chrony_monitor.hpp"
 #include "timesync/clock_mapper.hpp"
@@ -72,13 +73,20 @@ struct FilterConfig {
   vo::OdometryUncertainty odometry_uncertainty;
 };
 
+// The local obstacle map (vo/local_map): off unless `enabled` or ravon-vo --map.
+struct MapConfig {
+  bool enabled = false;
+  local_map::LocalMapParams params;
+};
+
 // What ravon-vo publishes over DDS (drivers/dds/README.md): ROS 2 topic names and REP 105 frame ids.
 struct DdsConfig {
   bool publish = true;  // ravon-vo --no-publish turns it off too
   std::string vo_topic = "/vo/odom";
   std::string status_topic = "/vo/status";
   std::string tf_topic = "/tf";
-  std::string odom_frame = "odom";  // the VO's world: the vehicle where the run started
+  std::string map_topic = "/local_map";  // the local obstacle map (ravon-vo --map)
+  std::string odom_frame = "odom";       // the VO's world: the vehicle where the run started
   std::string base_frame = "base_link";
 };
 
@@ -97,6 +105,7 @@ struct RigConfig {
   vo::OdometryParams vo;
   FilterConfig filter;
   DdsConfig dds;
+  MapConfig map;
 };
 
 const char* to_string(SourceKind kind);
