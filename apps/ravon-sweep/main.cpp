@@ -36,6 +36,11 @@ int main(int argc, char** argv) {
       "--oracle", oracle,
       "also run the oracle control: the filter-on prediction with the gate replaced by the simulator's "
       "disturber masks (every track starting or ending on a disturber dropped, the pose never overruled)");
+  bool map = false;
+  app.add_flag("--map", map,
+               "also build the local obstacle map from the filter-on run, with and without the wrong-flow "
+               "masking, and score it against the simulator: obstacle precision and recall within 10 m of "
+               "the path, and ghosts 2 s after a disturber left a cell");
   std::vector<std::string> estimators{"two-frame", "window"};
   app.add_option("--estimator", estimators, "VO estimators, each run on the same frames: two-frame, window")
       ->check(CLI::IsMember({"two-frame", "window"}))
@@ -50,6 +55,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
+  if (map) {
+    std::error_code made;
+    std::filesystem::create_directories(output, made);
+    if (made) {
+      spdlog::error("--output {}: {}", output, made.message());
+      return 1;
+    }
+  }
   if (!overlays.empty()) {
     std::error_code made;
     std::filesystem::create_directories(overlays, made);
@@ -78,9 +91,10 @@ int main(int argc, char** argv) {
                                          .height = height,
                                          .overlay_dir = overlays,
                                          .oracle = oracle,
-                                         .estimator = estimator == "window"
-                                                          ? ravon::vo::Estimator::kWindow
-                                                          : ravon::vo::Estimator::kTwoFrame};
+                                         .estimator = estimator == "window" ? ravon::vo::Estimator::kWindow
+                                                                            : ravon::vo::Estimator::kTwoFrame,
+                                         .map = map,
+                                         .map_picture_dir = output};
         spdlog::info("running {} at {}% coverage, {} estimator", name, coverage, estimator);
         auto cell = ravon::sweep::run_cell(options);
         if (!cell) {
@@ -92,6 +106,7 @@ int main(int argc, char** argv) {
     }
   }
   ravon::sweep::print_table(std::cout, cells);
+  if (map) ravon::sweep::print_map_table(std::cout, cells);
   std::error_code error;
   std::filesystem::create_directories(output, error);
   if (error) {

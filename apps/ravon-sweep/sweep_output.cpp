@@ -64,6 +64,28 @@ void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
   }
 }
 
+void print_map_table(std::ostream& out, const std::vector<CellResult>& cells) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%-8s %5s %-9s %-8s %8s %7s %7s %7s %7s %7s %7s %6s %7s %7s\n", "scenario",
+                "cov%", "estimator", "masking", "scored", "obst", "precis", "recall", "prec1", "recall1",
+                "checks", "ghost%", "updates", "ms");
+  out << "\nlocal map, against the simulator's obstacles within 10 m of the path:\n" << line;
+  for (const CellResult& c : cells) {
+    for (const auto& [masking, m] : {std::pair{"on", c.map}, std::pair{"off", c.map_unmasked}}) {
+      if (!m) continue;
+      std::snprintf(line, sizeof line,
+                    "%-8s %5.0f %-9s %-8s %8ld %7ld %7.3f %7.3f %7.3f %7.3f %7ld %6.2f %7d %7.1f\n",
+                    mocks::sim::to_string(c.options.scenario), 100 * c.options.coverage,
+                    vo::to_string(c.options.estimator), masking, m->scored_cells, m->true_obstacles,
+                    m->precision(), m->recall(), m->tolerant_precision(), m->tolerant_recall(),
+                    m->ghost_checks, 100 * m->ghost_share(), m->updates, m->median_update_ms);
+      out << line;
+    }
+  }
+  out << "prec1/recall1: with one cell of tolerance. ghost%: of the cells a disturber covered in view, those "
+         "still occupied 2 s after it left them.\n";
+}
+
 hal::Status write_csv(const std::string& path, const std::vector<CellResult>& cells) {
   std::ofstream file(path);
   if (!file) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "cannot open " + path + " for writing"});

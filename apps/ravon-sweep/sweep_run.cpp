@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "local_map/local_mapper.hpp"
 #include "mask_oracle.hpp"
 #include "mocks/sim/flow_truth.hpp"
 #include "mocks/sim/world.hpp"
@@ -106,6 +107,29 @@ void finish(Mode& mode, const std::vector<Eigen::Isometry3d>& truth) {
   }
 }
 
+struct MapRun {
+  local_map::LocalMapper mapper;
+  std::optional<MapScore> score;
+};
+
+// The filter-on run's pose and wrong flow into each map, at the map's own rate.
+void update_maps(std::vector<MapRun>& maps, const Mode& on, const mocks::sim::GroundTruthFrame& truth,
+                 bool pose_ok, std::vector<cv::Point2f>& wrong_flow) {
+  wrong_flow.clear();
+  for (const vo::TrackReport& track : on.odometry.report().tracks)
+    if (track.classification == vo::TrackClass::kWrongFlow) wrong_flow.push_back(track.current);
+  const Eigen::Isometry3d& vfc = on.odometry.vehicle_from_camera();
+  local_map::MapFrame frame{
+      truth.true_ns,        on.odometry.rectified_left(),         on.odometry.rectified_right(),
+      vfc * on.camera_pose, vfc * on.camera_pose * vfc.inverse(), wrong_flow};
+  for (MapRun& run : maps) {
+    run.score->observe(truth);
+    if (!pose_ok || !run.mapper.due(truth.true_ns)) continue;
+    run.mapper.update(frame);
+    run.score->on_map(run.mapper.grid(), truth.true_ns, run.mapper.times().total_ms);
+  }
+}
+
 }  // namespace
 
 hal::Result<CellResult> run_cell(const RunOptions& options) {
@@ -140,6 +164,18 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   eval::MaskOracle oracle;
   if (options.oracle) modes[2].odometry.set_track_filter(&oracle);
   const hal::CameraIntrinsics& pinhole = (*world)->calibration().left;
+  std::vector<MapRun> maps;
+  if (options.map) {
+    const vo::StereoGeometry& g = on.odometry.geometry();
+    const local_map::RectifiedStereo camera{g.fx, g.fy, g.cx, g.cy, g.baseline, g.disparity_shift};
+    maps.reserve(2);
+    for (const bool masked : {true, false}) {
+      local_map::LocalMapParams params;
+      params.mask.enabled = masked;
+      maps.push_back(MapRun{local_map::LocalMapper(params, camera), std::nullopt});
+    }
+  }
+  std::vector<cv::Point2f> wrong_flow;
 
   CellResult cell;
   cell.options = options;
@@ -155,7 +191,10 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
       return tl::unexpected(frame.error());
     }
     const auto& t = frame->truth;
-    if (!first_vehicle) first_vehicle = t.world_from_vehicle;
+    if (!first_vehicle) {
+      first_vehicle = t.world_from_vehicle;
+      for (MapRun& run : maps) run.score.emplace(**world, *first_vehicle, local_map::LocalMapParams{});
+    }
     const Eigen::Isometry3d camera_truth = t.world_from_vehicle * on.odometry.vehicle_from_camera();
     const Eigen::Isometry3d true_delta = camera_truth.inverse() * previous_camera_truth;
     previous_camera_truth = camera_truth;
@@ -168,6 +207,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         prior = vo::camera_prior(*delta, on.odometry.vehicle_from_camera());
       }
     }
+    bool on_ok = false;
     for (Mode& mode : modes) {
       // The oracle and the gate get the same prediction; only the classification differs.
       const bool filtered = mode.kind != FilterMode::kOff;
@@ -176,6 +216,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
       }
       const vo::StepResult step = mode.odometry.step(frame->stereo, filtered && prior ? &*prior : nullptr);
       const vo::FrameReport& report = mode.odometry.report();
+      if (mode.kind == FilterMode::kOn) on_ok = step.ok;
       mode.step_ms.push_back(report.times.total_ms);
       Eigen::Isometry3d delta = step.camera_delta;
       if (i > 0 && !step.ok) {
@@ -237,6 +278,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         mode.key_truth->object_id = t.object_id.clone();
       }
     }
+    if (!maps.empty()) update_maps(maps, on, t, i == 0 || on_ok, wrong_flow);
   }
   if (truth.size() < 2) {
     return tl::unexpected(
@@ -247,6 +289,19 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   cell.off = modes[0].result;
   cell.on = modes[1].result;
   if (options.oracle) cell.oracle = modes[2].result;
+  if (!maps.empty()) {
+    cell.map = maps[0].score->finish();
+    cell.map_unmasked = maps[1].score->finish();
+    for (const auto& [run, masking] : {std::pair{&maps[0], "on"}, std::pair{&maps[1], "off"}}) {
+      char name[96];
+      std::snprintf(
+          name, sizeof name, "/map_%s_cov%02d_%s_mask%s.png", mocks::sim::to_string(options.scenario),
+          static_cast<int>(std::lround(100 * options.coverage)), vo::to_string(options.estimator), masking);
+      if (!cv::imwrite(options.map_picture_dir + name, run->score->comparison()))
+        return tl::unexpected(
+            hal::Error{hal::ErrorCode::kIo, "cannot write " + options.map_picture_dir + name});
+    }
+  }
   return cell;
 }
 

@@ -10,6 +10,7 @@
 
 #include "filter_mode.hpp"
 #include "hal/result.hpp"
+#include "map_score.hpp"
 #include "mocks/sim/config.hpp"
 #include "trajectory_metrics.hpp"
 #include "vo/params.hpp"
@@ -25,6 +26,11 @@ struct RunOptions {
   std::string overlay_dir;  // when set, the filter-on flow overlay of every frame is saved there as PNG
   bool oracle = false;      // also run the oracle control
   vo::Estimator estimator = vo::Estimator::kTwoFrame;  // of every mode's VO
+  // Also build the local obstacle map from the filter-on run (its poses and the gate's wrong flow), once with
+  // the wrong-flow masking and once without, and score both against the simulator.
+  bool map = false;
+  // With map: where map_<scenario>_cov<NN>_<estimator>_mask<on|off>.png go (MapScore::comparison).
+  std::string map_picture_dir = {};
 };
 
 struct ModeResult {
@@ -74,7 +80,8 @@ struct CellResult {
   RunOptions options;
   double measured_coverage = 0;  // mean disturber share of the left image
   ModeResult off, on;
-  std::optional<ModeResult> oracle;  // with RunOptions::oracle
+  std::optional<ModeResult> oracle;                // with RunOptions::oracle
+  std::optional<MapCellResult> map, map_unmasked;  // with RunOptions::map
   std::vector<FrameRow> frame_log;
 };
 
