@@ -192,8 +192,11 @@ int main(int argc, char** argv) {
         spdlog::warn("not publishing the local map: {}", opened.error().message);
       }
     }
-    auto opened = apps::MapStage::open({rig.map.params, output_dir, map_png_every_s, rig.dds.odom_frame},
-                                       setup->geometry, std::move(map_publisher));
+    // A finite source played as fast as it goes waits for the map, as its queues do: nothing is replaced.
+    const bool lossless = !frames.live() && !setup->options.real_time;
+    auto opened =
+        apps::MapStage::open({rig.map.params, output_dir, map_png_every_s, rig.dds.odom_frame, lossless},
+                             setup->geometry, std::move(map_publisher));
     if (!opened) {
       spdlog::error("{}", opened.error().message);
       return 1;

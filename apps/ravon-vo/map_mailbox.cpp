@@ -10,6 +10,8 @@ bool MapMailbox::take(MapRequest& into) {
   if (!full_) return false;
   std::swap(into, slot_);
   full_ = false;
+  lock.unlock();
+  taken_.notify_one();
   return true;
 }
 
@@ -19,6 +21,7 @@ void MapMailbox::close() {
     closed_ = true;
   }
   ready_.notify_all();
+  taken_.notify_all();
 }
 
 std::uint64_t MapMailbox::replaced() const {

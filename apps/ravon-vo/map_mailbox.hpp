@@ -1,7 +1,8 @@
 #pragma once
 // The single slot between the VO's thread and the map's: the VO posts the latest map frame, the map thread
-// takes it when it is free. A frame posted before the last one was taken replaces it (latest wins) and is
-// counted. Both sides keep their buffers: posting copies into the slot's images, taking swaps them out.
+// takes it when it is free. Live, a frame posted before the last one was taken replaces it (latest wins)
+// and is counted; lossless (a finite source), posting waits until the last one was taken. Both sides keep
+// their buffers: posting copies into the slot's images, taking swaps them out.
 #include <Eigen/Geometry>
 #include <condition_variable>
 #include <cstdint>
@@ -22,11 +23,14 @@ struct MapRequest {
 
 class MapMailbox {
  public:
+  explicit MapMailbox(bool lossless) : lossless_(lossless) {}
+
   // Fills the slot through `fill(MapRequest&)`, under the lock; the slot's buffers are reused.
   template <typename Fill>
   void post(Fill&& fill) {
     {
-      std::lock_guard lock(mutex_);
+      std::unique_lock lock(mutex_);
+      if (lossless_) taken_.wait(lock, [this] { return !full_ || closed_; });
       if (full_) ++replaced_;
       fill(slot_);
       full_ = true;
@@ -42,7 +46,8 @@ class MapMailbox {
 
  private:
   mutable std::mutex mutex_;
-  std::condition_variable ready_;
+  std::condition_variable ready_, taken_;
+  const bool lossless_;
   MapRequest slot_;
   bool full_ = false, closed_ = false;
   std::uint64_t replaced_ = 0;

@@ -15,6 +15,18 @@ local_map::RectifiedStereo rectified_stereo(const vo::StereoGeometry& g) {
   return {g.fx, g.fy, g.cx, g.cy, g.baseline, g.disparity_shift};
 }
 
+// The map's heights need a z-up odom frame. A source without camera-vehicle extrinsics (KITTI) gives the
+// identity: the camera is then taken as level and looking forward (camera x right, y down, z forward).
+Eigen::Isometry3d map_vehicle_from_camera(const Eigen::Isometry3d& extrinsics) {
+  if (!extrinsics.isApprox(Eigen::Isometry3d::Identity())) return extrinsics;
+  spdlog::warn(
+      "map: the source gives no camera-vehicle extrinsics; the map takes the camera as level and "
+      "looking forward");
+  Eigen::Isometry3d level = Eigen::Isometry3d::Identity();
+  level.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return level;
+}
+
 }  // namespace
 
 hal::Result<std::unique_ptr<MapStage>> MapStage::open(
@@ -34,6 +46,7 @@ MapStage::MapStage(const MapStageOptions& options, const vo::StereoGeometry& geo
     : options_(options),
       half_fov_rad_(geometry.fx > 0 && geometry.width > 0 ? std::atan(0.5 * geometry.width / geometry.fx)
                                                           : 0),
+      mailbox_(options.lossless),
       mapper_(options.params, rectified_stereo(geometry)),
       log_(std::move(log)),
       publisher_(std::move(publisher)) {
@@ -55,8 +68,9 @@ void MapStage::on_step(const vo::StereoOdometry& odometry, const PoseRecord& rec
     slot.t_ns = record.t_ns;
     odometry.rectified_left().copyTo(slot.left);
     odometry.rectified_right().copyTo(slot.right);
-    slot.odom_from_camera = odometry.vehicle_from_camera() * record.camera_pose;
-    slot.odom_from_vehicle = record.vehicle_pose;
+    if (!vehicle_from_camera_) vehicle_from_camera_ = map_vehicle_from_camera(odometry.vehicle_from_camera());
+    slot.odom_from_camera = *vehicle_from_camera_ * record.camera_pose;
+    slot.odom_from_vehicle = slot.odom_from_camera * vehicle_from_camera_->inverse();
     slot.wrong_flow.clear();
     for (const vo::TrackReport& track : odometry.report().tracks) {
       if (track.classification == vo::TrackClass::kWrongFlow) slot.wrong_flow.push_back(track.current);

@@ -27,6 +27,7 @@ struct MapStageOptions {
   std::filesystem::path folder;      // map.csv and the PNGs
   double png_every_s = 0;            // map_<frame>.png this often (map time); 0: only map_final.png
   std::string frame_id = "odom";
+  bool lossless = false;  // the VO waits for the map to take each frame (finite sources, see MapMailbox)
 };
 
 struct MapReport {
@@ -62,7 +63,8 @@ class MapStage final : public StereoTap {
   MapStageOptions options_;
   double half_fov_rad_;
   MapMailbox mailbox_;
-  std::optional<std::int64_t> last_posted_ns_;  // the VO's thread
+  std::optional<std::int64_t> last_posted_ns_;            // the VO's thread
+  std::optional<Eigen::Isometry3d> vehicle_from_camera_;  // the map's, from the first step
   // The map's thread from here on (finish() reads them after joining it).
   local_map::LocalMapper mapper_;
   MapLog log_;

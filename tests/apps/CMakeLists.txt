@@ -43,6 +43,7 @@ ravon_add_test(mask_oracle_tests SOURCES mask_oracle_test.cpp LINKS ravon_trajec
 
 # The live view's parts (top view, status line, keys), and the window itself under Xvfb (skips without it).
 ravon_add_test(live_view_parts_tests SOURCES live_view_parts_test.cpp LINKS ravon_vo_app)
+ravon_add_test(map_mailbox_tests SOURCES map_mailbox_test.cpp LINKS ravon_vo_app LABELS threaded)
 find_package(X11 REQUIRED)
 ravon_add_test(ravon_vo_live_view_tests SOURCES ravon_vo_live_view_test.cpp
   LINKS ravon::test_support X11::X11 opencv_imgcodecs LABELS display)

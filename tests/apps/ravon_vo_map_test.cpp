@@ -50,7 +50,7 @@ TEST(RavonVoMap, WritesMapCsvAndATopViewWithObstaclesAndFreeSpace) {
   const fs::path out = fresh_folder("ravon_vo_map");
   ASSERT_EQ(ravon::test_support::run_logged(
                 {RAVON_VO_BINARY, "--sim", "track20", "--map", "--map-png-every", "1", "--no-display",
-                 "--no-publish", "--real-time", "--max-frames", "60", "--output", (out / "run").string()},
+                 "--no-publish", "--max-frames", "60", "--output", (out / "run").string()},
                 out / "run.log"),
             0)
       << "see " << out / "run.log";
@@ -59,7 +59,12 @@ TEST(RavonVoMap, WritesMapCsvAndATopViewWithObstaclesAndFreeSpace) {
   ASSERT_GE(rows.size(), 3u) << "a header and at least two map updates";
   EXPECT_EQ(rows.front().rfind("sequence,t_ns,stereo_ms,insert_ms,project_ms,total_ms,points,", 0), 0u);
   bool summary = false;
-  for (const std::string& line : lines_of(out / "run.log")) summary = summary || line.starts_with("map: ");
+  for (const std::string& line : lines_of(out / "run.log")) {
+    if (!line.starts_with("map: ")) continue;
+    summary = true;
+    // A finite source played as fast as it goes waits for the map: every due frame is mapped.
+    EXPECT_NE(line.find(", 0 frames replaced"), std::string::npos) << line;
+  }
   EXPECT_TRUE(summary) << "the end-of-run summary has no map line; see " << out / "run.log";
 
   bool periodic = false;

@@ -30,25 +30,26 @@ TEST(MapSection, AbsentIsOffWithTheLibrarysDefaults) {
 }
 
 TEST(MapSection, EveryGroupIsReadIntoTheParams) {
-  auto rig =
-      parse_map(std::string(kMapMinimal) +
-                "map:\n"
-                "  enabled: true\n"
-                "  rate_hz: 2.5\n"
-                "  stereo:\n    scale: 0.25\n    disparities: 32\n    block_size: 7\n    uniqueness: 15\n"
-                "    speckle_window: 50\n    speckle_range: 3\n    stride: 3\n    max_range_m: 12\n"
-                "  mask:\n    enabled: false\n    margin_px: 10\n"
-                "  occupancy:\n    resolution_m: 0.2\n    hit_probability: 0.8\n    miss_probability: 0.3\n"
-                "    clamp_min: 0.1\n    clamp_max: 0.95\n    extent_m: 30\n    height_window_m: 4\n"
-                "    prune_every_m: 2\n"
-                "  grid:\n    cell_m: 0.2\n    extent_m: 24\n    min_height_m: 0.3\n    max_height_m: 1.5\n"
-                "    ground_cell_m: 2\n    ground_radius_cells: 3\n    ground_outlier_m: 0.2\n"
-                "dds:\n  map_topic: /robot/local_map\n");
+  auto rig = parse_map(
+      std::string(kMapMinimal) +
+      "map:\n"
+      "  enabled: true\n"
+      "  rate_hz: 2.5\n"
+      "  stereo:\n    max_width_px: 320\n    disparities: 32\n    block_size: 7\n    uniqueness: 15\n"
+      "    speckle_window: 50\n    speckle_range: 3\n    stride: 3\n    max_range_m: 12\n"
+      "  mask:\n    enabled: false\n    margin_px: 10\n"
+      "  occupancy:\n    resolution_m: 0.2\n    hit_probability: 0.8\n    miss_probability: 0.3\n"
+      "    clamp_min: 0.1\n    clamp_max: 0.95\n    occupied_probability: 0.9\n    extent_m: 30\n    "
+      "height_window_m: 4\n"
+      "    prune_every_m: 2\n"
+      "  grid:\n    cell_m: 0.2\n    extent_m: 24\n    min_height_m: 0.3\n    max_height_m: 1.5\n"
+      "    ground_cell_m: 2\n    ground_radius_cells: 3\n    ground_outlier_m: 0.2\n"
+      "dds:\n  map_topic: /robot/local_map\n");
   ASSERT_TRUE(rig) << rig.error().message;
   const local_map::LocalMapParams& p = rig->map.params;
   EXPECT_TRUE(rig->map.enabled);
   EXPECT_EQ(p.rate_hz, 2.5);
-  EXPECT_EQ(p.stereo.scale, 0.25);
+  EXPECT_EQ(p.stereo.max_width_px, 320);
   EXPECT_EQ(p.stereo.disparities, 32);
   EXPECT_EQ(p.stereo.block_size, 7);
   EXPECT_EQ(p.stereo.uniqueness, 15);
@@ -56,6 +57,7 @@ TEST(MapSection, EveryGroupIsReadIntoTheParams) {
   EXPECT_EQ(p.stereo.speckle_range, 3);
   EXPECT_EQ(p.stereo.stride, 3);
   EXPECT_EQ(p.stereo.max_range_m, 12);
+  EXPECT_EQ(p.occupancy.occupied_probability, 0.9);
   EXPECT_FALSE(p.mask.enabled);
   EXPECT_EQ(p.mask.margin_px, 10);
   EXPECT_EQ(p.occupancy.resolution_m, 0.2);

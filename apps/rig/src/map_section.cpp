@@ -11,7 +11,7 @@ namespace ravon::rig::detail {
 namespace {
 
 void read_stereo(YamlSection& section, local_map::DenseStereoParams& p) {
-  section.optional("scale", p.scale);
+  section.optional("max_width_px", p.max_width_px);
   section.optional("disparities", p.disparities);
   section.optional("block_size", p.block_size);
   section.optional("uniqueness", p.uniqueness);
@@ -32,6 +32,7 @@ void read_occupancy(YamlSection& section, local_map::OccupancyParams& p) {
   section.optional("miss_probability", p.miss_probability);
   section.optional("clamp_min", p.clamp_min);
   section.optional("clamp_max", p.clamp_max);
+  section.optional("occupied_probability", p.occupied_probability);
   section.optional("extent_m", p.extent_m);
   section.optional("height_window_m", p.height_window_m);
   section.optional("prune_every_m", p.prune_every_m);

@@ -1,5 +1,6 @@
 #include "local_map/dense_stereo.hpp"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 namespace ravon::local_map {
@@ -15,7 +16,7 @@ DenseStereo::DenseStereo(const DenseStereoParams& params, const RectifiedStereo&
 void DenseStereo::compute(const cv::Mat& left, const cv::Mat& right, const cv::Mat& exclude,
                           std::vector<Eigen::Vector3f>& points) {
   points.clear();
-  const double s = params_.scale;
+  const double s = std::min(1.0, static_cast<double>(params_.max_width_px) / left.cols);
   cv::resize(left, small_left_, cv::Size(), s, s, cv::INTER_AREA);
   cv::resize(right, small_right_, cv::Size(), s, s, cv::INTER_AREA);
   // SGBM leaves the first `disparities` columns unmatched; padded on the left, the pair has them matched

@@ -29,10 +29,15 @@ void OccupancyMap::insert(const std::vector<Eigen::Vector3f>& points_camera,
   const Eigen::Isometry3f pose = odom_from_camera.cast<float>();
   const Eigen::Vector3f origin = pose.translation();
   const float half_height = static_cast<float>(params_.height_window_m);
+  // Points beyond the range only clear up to it. Moved onto a sphere just past it, they fall into few voxels,
+  // and the discretised update casts one ray per voxel instead of one per far point.
+  const auto beyond = static_cast<float>(max_range_m + params_.resolution_m);
   cloud_.clear();
   cloud_.reserve(points_camera.size());
   for (const Eigen::Vector3f& p : points_camera) {
-    const Eigen::Vector3f q = pose * p;
+    Eigen::Vector3f q = pose * p;
+    const float distance = (q - origin).norm();
+    if (distance > beyond) q = origin + (q - origin) * (beyond / distance);
     if (std::abs(q.z() - origin.z()) > half_height) continue;
     cloud_.push_back(q.x(), q.y(), q.z());
   }

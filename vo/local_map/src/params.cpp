@@ -16,7 +16,7 @@ hal::Status validate(const LocalMapParams& params) {
   const OccupancyParams& occupancy = params.occupancy;
   const GridParams& grid = params.grid;
   if (!(params.rate_hz > 0)) return refuse("rate_hz", "must be > 0");
-  if (!(stereo.scale > 0 && stereo.scale <= 1)) return refuse("stereo.scale", "must be in (0, 1]");
+  if (stereo.max_width_px < 64) return refuse("stereo.max_width_px", "must be >= 64");
   if (stereo.disparities < 16 || stereo.disparities % 16 != 0)
     return refuse("stereo.disparities", "must be a positive multiple of 16");
   if (stereo.block_size < 1 || stereo.block_size % 2 == 0)

@@ -6,9 +6,10 @@
 namespace ravon::local_map {
 
 struct DenseStereoParams {
-  // The images are resized by this before matching. Full resolution: at half, the depth noise is twice as
-  // big, and the obstacles' recall within 10 m of the path fell from 0.70 to 0.50 (track20 seed 1).
-  double scale = 1.0;
+  // Wider images are reduced to this width before matching, narrower ones are matched as they are. At half
+  // of 640 px the depth noise is twice as big, and the obstacles' recall within 10 m of the path fell from
+  // 0.70 to 0.50 (track20 seed 1).
+  int max_width_px = 640;
   int disparities = 128;     // search range at the reduced resolution, a multiple of 16
   int block_size = 5;        // odd
   int uniqueness = 10;       // StereoSGBM's uniqueness ratio, %
