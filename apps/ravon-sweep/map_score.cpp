@@ -65,7 +65,7 @@ void MapScore::observe(const mocks::sim::GroundTruthFrame& truth) {
     for (int u = 0; u < truth.depth_m.cols; ++u) {
       in_view[ids[u]] = true;
       if (v % kSeenStride != 0 || u % kSeenStride != 0 || ids[u] != 0) continue;
-      const double z = depth[u];
+      const auto z = static_cast<double>(depth[u]);
       if (!std::isfinite(z) || z > range_m_) continue;
       mark(seen_, odom_from_left * Eigen::Vector3d((u - k.cx) * z / k.fx, (v - k.cy) * z / k.fy, z));
     }

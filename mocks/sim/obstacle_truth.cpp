@@ -33,7 +33,7 @@ void sample_mesh(const Mesh& mesh, const Eigen::Isometry3d& world_from_mesh, con
     std::array<Eigen::Vector3d, 3> world, in_grid;
     for (std::size_t k = 0; k < 3; ++k) {
       const Vertex& v = mesh.vertices[mesh.indices[i + k]];
-      const Eigen::Vector3d p(v.x, v.y, v.z);
+      const Eigen::Vector3d p(static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z));
       world[k] = world_from_mesh * p;
       in_grid[k] = grid_from_mesh * p;
     }

@@ -56,8 +56,7 @@ void GridProjector::project(const OccupancyMap& map, const Eigen::Vector3d& vehi
                               static_cast<float>(out.origin_y + n * cell),
                               static_cast<float>(vehicle.z() + depth));
   for (auto it = tree.begin_leafs_bbx(low, high), end = tree.end_leafs_bbx(); it != end; ++it) {
-    const octomap::point3d c = it.getCoordinate();
-    const Leaf leaf{c.x(), c.y(), c.z(), it.getSize()};
+    const Leaf leaf{it.getX(), it.getY(), it.getZ(), it.getSize()};
     const CellRange range = cells_under(leaf);
     if (range.c0 > range.c1 || range.r0 > range.r1) continue;
     const float bottom = static_cast<float>(leaf.z - leaf.size / 2 + resolution / 2);
