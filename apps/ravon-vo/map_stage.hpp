@@ -1,8 +1,8 @@
 #pragma once
 // The local obstacle map beside the VO (ravon-vo --map): on the VO's thread only a due check and a copy
 // into the mailbox (map_mailbox.hpp); on the map's own thread the update (vo/local_map), map.csv, the grid
-// on /local_map when publishing, and the top-view PNGs. The VO never waits for the map: a frame the map
-// thread had no time for is replaced by the next one and counted.
+// on /local_map when publishing, and the top-view PNGs. Live, the VO never waits for the map: a frame the
+// map thread had no time for is replaced by the next one and counted (MapStageOptions::lossless: it waits).
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
