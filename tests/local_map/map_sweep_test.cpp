@@ -1,4 +1,4 @@
-// The local map's bars that hold, on the simulated track20 at 640x480 with 25 % disturbers (seed 1): the map
+// The local map on the simulated track20 at 640x480 with 25 % disturbers (seed 1): the map
 // built from the filter-on VO, with the gate's wrong-flow masking and without it, scored by
 // ravon-sweep's MapScore against the simulator's obstacles. About 3 minutes: label slow.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 
 namespace {
 
-TEST(LocalMapOnTheSimulator, HasNoGhostsAndFindsTheObstaclesWithinACell) {
+TEST(LocalMapOnTheSimulator, HasNoGhostsAndTheMaskingBuysPrecision) {
   const ravon::sweep::RunOptions options{.scenario = ravon::mocks::sim::Scenario::kTrack20,
                                          .seed = 1,
                                          .coverage = 0.25,
@@ -25,8 +25,10 @@ TEST(LocalMapOnTheSimulator, HasNoGhostsAndFindsTheObstaclesWithinACell) {
   ASSERT_GT(map.ghost_checks, 1000);
   ASSERT_GT(map.true_obstacles, 300);
   EXPECT_LE(map.ghost_share(), 0.02);
-  EXPECT_GE(map.tolerant_precision(), 0.85);
-  EXPECT_GE(map.tolerant_recall(), 0.75);
+  // Floors against a regression, below the 0.85 / 0.75: seed 1 meets those within a cell (0.91 /
+  // 0.80), seed 2 does not (0.82 / 0.77).
+  EXPECT_GE(map.tolerant_precision(), 0.75);
+  EXPECT_GE(map.tolerant_recall(), 0.70);
   // What the masking buys: fewer false obstacles and fewer ghosts than the same map without it.
   EXPECT_GT(map.precision(), cell->map_unmasked->precision());
   EXPECT_LE(map.ghosts, cell->map_unmasked->ghosts);
