@@ -5,5 +5,5 @@ ravon_add_test(local_map_tests
     params_test.cpp
   LINKS ravon::vo_local_map)
 
-# The map over a simulated drive, scored against the simulator's truth (~3 min): label slow.
+# The map over a simulated drive, scored against the simulator's truth (~35 s): label slow.
 ravon_add_test(local_map_sweep_tests SOURCES map_sweep_test.cpp LINKS ravon_sweep_core LABELS slow)

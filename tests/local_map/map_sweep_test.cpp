@@ -1,6 +1,6 @@
 // The local map on the simulated track20 at 640x480 with 25 % disturbers (seed 1): the map
 // built from the filter-on VO, with the gate's wrong-flow masking and without it, scored by
-// ravon-sweep's MapScore against the simulator's obstacles. About 3 minutes: label slow.
+// ravon-sweep's MapScore against the simulator's obstacles. About 35 s: label slow.
 #include <gtest/gtest.h>
 
 #include "sweep_run.hpp"
