@@ -19,6 +19,7 @@ set_target_properties(ravon_dds_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 ravon_add_library(NAME dds FOLDER ${CMAKE_CURRENT_SOURCE_DIR} SOURCES
   src/entity.cpp
+  src/participant.cpp
   src/qos.cpp
   src/topic_names.cpp
   src/ros_time.cpp
@@ -34,3 +35,14 @@ ravon_add_library(NAME dds FOLDER ${CMAKE_CURRENT_SOURCE_DIR} SOURCES
   src/occupancy_grid_conversion.cpp
   src/occupancy_grid_publisher.cpp)
 target_link_libraries(ravon_dds PUBLIC ravon::hal ravon_dds_idl CycloneDDS::ddsc)
+
+# Debian installs Cyclone's DDS Security plugins (authentication, access control, cryptography) in a
+# folder of their own beside libddsc, which is not on the loader's path: participants name them in full.
+find_file(RAVON_DDS_SECURITY_AUTH_PLUGIN libdds_security_auth.so PATH_SUFFIXES libddsc0debian
+          PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib NO_DEFAULT_PATH)
+if(NOT RAVON_DDS_SECURITY_AUTH_PLUGIN)
+  message(FATAL_ERROR "Cyclone DDS's security plugins are missing (Debian package libddsc0debian)")
+endif()
+get_filename_component(ravon_dds_security_plugin_dir ${RAVON_DDS_SECURITY_AUTH_PLUGIN} DIRECTORY)
+set_source_files_properties(src/participant.cpp PROPERTIES COMPILE_DEFINITIONS
+                            RAVON_DDS_SECURITY_PLUGIN_DIR="${ravon_dds_security_plugin_dir}")

@@ -3,7 +3,6 @@
 #include <string>
 #include <thread>
 
-#include "drivers/dds/participant.hpp"
 #include "drivers/dds/topic.hpp"
 
 namespace ravon::drivers::dds {
@@ -39,12 +38,6 @@ hal::Result<Entity> adopt(dds_entity_t handle_or_error, std::string_view what) {
 hal::Status check(dds_return_t return_code, std::string_view what) {
   if (return_code < 0) return tl::unexpected(dds_error(return_code, what));
   return {};
-}
-
-hal::Result<Participant> Participant::create(dds_domainid_t domain) {
-  auto entity = adopt(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant");
-  if (!entity) return tl::unexpected(entity.error());
-  return Participant(std::move(*entity));
 }
 
 namespace {
