@@ -54,7 +54,7 @@ function(ravon_add_test name)
   cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LINKS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   ravon_target_defaults(${name})
-  target_link_libraries(${name} PRIVATE ${ARG_LINKS} GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LINKS} ravon::test_support GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE RAVON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # TSan runs the threaded parts' own tests; the slow end-to-end runs (VO over whole drives) stay in the
   # normal and ASan builds, where they take a minute rather than a quarter of an hour.

@@ -46,3 +46,5 @@ endif()
 get_filename_component(ravon_dds_security_plugin_dir ${RAVON_DDS_SECURITY_AUTH_PLUGIN} DIRECTORY)
 set_source_files_properties(src/participant.cpp PROPERTIES COMPILE_DEFINITIONS
                             RAVON_DDS_SECURITY_PLUGIN_DIR="${ravon_dds_security_plugin_dir}")
+
+add_subdirectory(keystore)

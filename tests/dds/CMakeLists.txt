@@ -20,3 +20,9 @@ add_dependencies(dds_remote_odometry_vo_tests ravon-odom-node)
 # Every writer against a ROS 2 default reader and a SensorDataQoS one, and a reliable reader that stalls.
 ravon_add_test(dds_qos_tests SOURCES qos_test.cpp LINKS ravon::dds LABELS threaded SERIAL)
 add_subdirectory(ros2_reader)
+
+# The DDS Security keystore: what it writes, each refusal of a bad enclave, and the ravon-keystore program.
+ravon_add_test(dds_keystore_tests SOURCES keystore_test.cpp permissions_xml_test.cpp ravon_keystore_app_test.cpp
+               LINKS ravon::dds_keystore)
+target_compile_definitions(dds_keystore_tests PRIVATE RAVON_KEYSTORE="$<TARGET_FILE:ravon-keystore>")
+add_dependencies(dds_keystore_tests ravon-keystore)

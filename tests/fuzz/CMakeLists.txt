@@ -53,3 +53,5 @@ ravon_add_fuzzer(slcan_line SOURCES slcan_line_fuzz.cpp LINKS ravon::can)
 ravon_add_fuzzer(kitti SOURCES kitti_fuzz.cpp LINKS ravon::mocks_dataset)
 ravon_add_fuzzer(euroc SOURCES euroc_fuzz.cpp LINKS ravon::mocks_dataset)
 ravon_add_fuzzer(recording SOURCES recording_fuzz.cpp LINKS ravon::mocks_recording)
+
+ravon_add_fuzzer(permissions_xml SOURCES permissions_xml_fuzz.cpp LINKS ravon::dds_keystore)
