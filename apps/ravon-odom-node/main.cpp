@@ -13,6 +13,7 @@
 
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/dds/host_clock.hpp"
+#include "drivers/dds/keystore/secure_participant.hpp"
 #include "drivers/dds/odometry_publisher.hpp"
 #include "drivers/dds/vo_publisher.hpp"
 #include "mock_dsp.hpp"
@@ -38,6 +39,7 @@ struct Options {
   double duration_s = 0;
   double wait_for_subscriber_s = 0;
   std::string dds_config;
+  drivers::dds::keystore::SecuritySettings security;
   odom_node::SimSourceConfig sim;
 };
 
@@ -86,11 +88,17 @@ hal::Result<Source> make_source(const Options& options) {
 
 int run(const Options& options, const sigset_t& signals) {
   if (!options.dds_config.empty()) setenv("CYCLONEDDS_URI", ("file://" + options.dds_config).c_str(), 1);
-  auto participant = drivers::dds::Participant::create();
+  const drivers::dds::keystore::SecuritySettings security =
+      drivers::dds::keystore::with_ros_environment(options.security);
+  auto participant = drivers::dds::keystore::create_participant(security);
   if (!participant) {
     spdlog::error("cannot join the DDS domain: {}", participant.error().message);
     return 1;
   }
+  if (security.secured())
+    spdlog::info("{}", drivers::dds::keystore::describe(security));
+  else
+    spdlog::warn("{}", drivers::dds::keystore::describe(security));
   auto publisher = drivers::dds::OdometryPublisher::create(*participant, options.publisher);
   if (!publisher) {
     spdlog::error("cannot publish odometry: {}", publisher.error().message);
@@ -233,6 +241,12 @@ int main(int argc, char** argv) {
   app.add_option("--dds-config", options.dds_config,
                  "Cyclone DDS configuration file (sets CYCLONEDDS_URI), e.g. drivers/dds/config/loopback.xml")
       ->check(CLI::ExistingFile);
+  app.add_option("--keystore", options.security.keystore,
+                 "DDS Security: the SROS2 keystore (ravon-keystore makes one); default ROS_SECURITY_KEYSTORE")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--enclave", options.security.enclave,
+                 "DDS Security: the enclave to join as, e.g. /ravon/odom_node; default ROS_SECURITY_ENCLAVE. "
+                 "Without one, DDS runs unsecured");
   CLI11_PARSE(app, argc, argv);
   options.clock.transport_latency_ns = static_cast<std::int64_t>(dsp_latency_us * 1000);
   options.drive.shape = drive == "line" ? odom_node::DriveShape::kLine : odom_node::DriveShape::kCircle;

@@ -6,7 +6,7 @@ add_library(ravon_vo_app STATIC pipeline_run.cpp rig_setup.cpp outputs.cpp camer
 ravon_target_defaults(ravon_vo_app)
 target_include_directories(ravon_vo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ravon_vo_app PUBLIC ravon::vo ravon::vo_local_map ravon::pipeline ravon::odometry_input ravon::rig ravon::aravis
-  ravon::timesync ravon::mocks_dataset ravon::mocks_recording ravon::mocks_sim ravon::mocks_can ravon_trajectory_tools spdlog::spdlog
+  ravon::timesync ravon::mocks_dataset ravon::mocks_recording ravon::mocks_sim ravon::mocks_can ravon::dds_keystore ravon_trajectory_tools spdlog::spdlog
   opencv_highgui opencv_imgcodecs)
 
 add_executable(ravon-vo main.cpp)

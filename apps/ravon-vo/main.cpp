@@ -85,6 +85,15 @@ int main(int argc, char** argv) {
   app.add_option("--odometry-dds", dds_odometry,
                  "take the wheel odometry from this ROS 2 topic over DDS (e.g. /odom, as ravon-odom-node "
                  "publishes it) instead of the rig's CAN side");
+  std::filesystem::path keystore;
+  std::string enclave;
+  app.add_option("--keystore", keystore,
+                 "DDS Security: the SROS2 keystore (ravon-keystore makes one); overrides the rig's "
+                 "dds.security.keystore and ROS_SECURITY_KEYSTORE")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--enclave", enclave,
+                 "DDS Security: the enclave this run joins the DDS domain as, e.g. /ravon/vo; overrides "
+                 "dds.security.enclave and ROS_SECURITY_ENCLAVE. Without one, DDS runs unsecured");
   app.add_flag(
       "--no-publish", no_publish,
       "do not publish over DDS. By default, as a ROS 2 odometry node does, every pose goes out as "
@@ -133,10 +142,18 @@ int main(int argc, char** argv) {
   }
 
   if (estimator) rig.vo.estimator = *estimator;
+  if (!keystore.empty()) rig.dds.security.keystore = keystore;
+  if (!enclave.empty()) rig.dds.security.enclave = enclave;
   auto setup = apps::open_rig(rig, dds_odometry);
   if (!setup) {
     spdlog::error("{}", setup.error().message);
     return 1;
+  }
+  if (setup->security.secured()) {
+    if (auto joined = apps::join_dds(*setup); !joined) {
+      spdlog::error("{}", joined.error().message);
+      return 1;
+    }
   }
   apps::FrameSource& frames = *setup->frames;
   spdlog::info("{}: {}, odometry {}", frames.description(),

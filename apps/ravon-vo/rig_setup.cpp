@@ -1,5 +1,7 @@
 #include "rig_setup.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include "drivers/aravis/stereo_camera.hpp"
 #include "mocks/dataset/opencv_stereo_calibration.hpp"
 #include "odometry_input/rig_source.hpp"
@@ -69,8 +71,22 @@ hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder) {
   return rig;
 }
 
+hal::Status join_dds(Setup& setup) {
+  if (setup.participant) return {};
+  auto participant = drivers::dds::keystore::create_participant(setup.security);
+  if (!participant) return tl::unexpected(participant.error());
+  setup.participant.emplace(std::move(*participant));
+  if (setup.security.secured())
+    spdlog::info("{}", drivers::dds::keystore::describe(setup.security));
+  else
+    spdlog::warn("{}", drivers::dds::keystore::describe(setup.security));
+  return {};
+}
+
 hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::string>& dds_odometry_topic) {
   Setup setup;
+  setup.security =
+      drivers::dds::keystore::with_ros_environment({rig.dds.security.keystore, rig.dds.security.enclave});
   RunOptions& options = setup.options;
   options.camera_clock = rig.time.camera_clock;
   options.odometry_wait = std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -93,9 +109,7 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
   options.calibration = calibration;
 
   if (dds_odometry_topic) {
-    auto participant = drivers::dds::Participant::create();
-    if (!participant) return tl::unexpected(participant.error());
-    setup.participant.emplace(std::move(*participant));
+    if (auto joined = join_dds(setup); !joined) return tl::unexpected(joined.error());
     drivers::dds::OdometrySubscriberConfig subscription;
     subscription.topic = *dds_odometry_topic;
     // Best-effort keep-last can lose samples unseen when this host stalls; the history bridges holes as
@@ -121,27 +135,15 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
   return setup;
 }
 
-namespace {
-
-hal::Status ensure_participant(Setup& setup) {
-  if (setup.participant) return {};
-  auto participant = drivers::dds::Participant::create();
-  if (!participant) return tl::unexpected(participant.error());
-  setup.participant.emplace(std::move(*participant));
-  return {};
-}
-
-}  // namespace
-
 hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig::DdsConfig& dds) {
-  if (auto made = ensure_participant(setup); !made) return tl::unexpected(made.error());
+  if (auto joined = join_dds(setup); !joined) return tl::unexpected(joined.error());
   return drivers::dds::VoPublisher::create(
       *setup.participant, {dds.vo_topic, dds.status_topic, dds.tf_topic, {dds.odom_frame, dds.base_frame}});
 }
 
 hal::Result<drivers::dds::OccupancyGridPublisher> open_map_publisher(Setup& setup,
                                                                      const rig::DdsConfig& dds) {
-  if (auto made = ensure_participant(setup); !made) return tl::unexpected(made.error());
+  if (auto joined = join_dds(setup); !joined) return tl::unexpected(joined.error());
   return drivers::dds::OccupancyGridPublisher::create(*setup.participant, {dds.map_topic});
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "drivers/dds/keystore/secure_participant.hpp"
 #include "drivers/dds/occupancy_grid_publisher.hpp"
 #include "drivers/dds/participant.hpp"
 #include "drivers/dds/vo_publisher.hpp"
@@ -21,6 +22,8 @@
 namespace ravon::apps {
 
 struct Setup {
+  // The rig's dds.security, or ROS 2's ROS_SECURITY_* variables where the rig has none.
+  drivers::dds::keystore::SecuritySettings security;
   // DDS odometry or publishing only; outlives the feed and the publisher.
   std::optional<drivers::dds::Participant> participant;
   std::unique_ptr<FrameSource> frames;
@@ -48,6 +51,10 @@ hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder);
 // source then plays in real time (RunOptions::real_time), as that odometry comes.
 hal::Result<Setup> open_rig(const rig::RigConfig& rig,
                             const std::optional<std::string>& dds_odometry_topic = std::nullopt);
+
+// Joins the DDS domain as the setup's enclave (or unsecured, with a warning), unless it already has; a
+// secured run calls it at start, so that a bad keystore stops the program there.
+hal::Status join_dds(Setup& setup);
 
 // The publisher of the rig's dds section, on the setup's participant (made here when the odometry did not
 // need one).

@@ -18,3 +18,7 @@ ravon_add_benchmark(sim_bench SOURCES sim_bench.cpp LINKS ravon::mocks_sim)
 ravon_add_benchmark(aravis_stream_bench SOURCES aravis_stream_bench.cpp ../aravis/child_process.cpp LINKS ravon::aravis ravon_fake_stereo_core)
 ravon_add_benchmark(timesync_bench SOURCES timesync_bench.cpp LINKS ravon::timesync)
 ravon_add_benchmark(dataset_bench SOURCES dataset_bench.cpp LINKS ravon::mocks_dataset ravon::mocks_recording ravon::test_support)
+ravon_add_benchmark(dds_security_bench SOURCES dds_security_bench.cpp ../dds/child_process.cpp
+                    LINKS ravon::dds_keystore ravon::timesync ravon::test_support)
+target_include_directories(dds_security_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
+add_dependencies(dds_security_bench ravon-odom-node)

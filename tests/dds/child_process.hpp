@@ -22,6 +22,8 @@ class ChildProcess {
   void kill_hard();  // SIGKILL, as a crash or a pulled cable would
   // SIGTERM, as Ctrl-C would; waits up to `timeout`, then SIGKILL. The exit code, if it exited by itself.
   std::optional<int> stop(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+  // Waits up to `timeout` for it to exit by itself (then SIGKILL): its exit code, if it exited so.
+  std::optional<int> wait(std::chrono::milliseconds timeout);
 
  private:
   pid_t pid_ = -1;

@@ -10,8 +10,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,6 +27,7 @@
 #include "odometry_input/odometry_feed.hpp"
 #include "odometry_input/prior_builder.hpp"
 #include "odometry_input/rig_source.hpp"
+#include "test_keystore.hpp"
 #include "vo/odometry_gate.hpp"
 #include "vo/stereo_odometry.hpp"
 
@@ -143,8 +147,16 @@ void step(VoRun& run, const hal::StereoFrame& frame, const FramePrior& prior) {
   run.vehicle_poses.push_back(vfc * run.camera_pose * vfc.inverse());
 }
 
-TEST(RemoteOdometry, VoWithOdometryFromAnotherProcessEqualsTheInProcessRun) {
-  dds_testing::use_loopback_config();
+// How the odometry crosses: the participant this process subscribes on, the node's extra arguments
+// (its enclave), and what else runs in the domain meanwhile.
+struct Crossing {
+  drivers::dds::Participant participant;
+  std::vector<std::string> node_arguments;
+  std::function<void()> while_the_node_plays;
+};
+
+// The VO run on odometry received over DDS equals the run on the same odometry in process.
+void expect_the_remote_run_equals_the_in_process_one(const std::string& topic, Crossing crossing) {
   auto world = mocks::sim::SimWorld::create(world_config());
   ASSERT_TRUE(world) << world.error().message;
   const auto& samples = (*world)->wheels().samples();
@@ -156,16 +168,16 @@ TEST(RemoteOdometry, VoWithOdometryFromAnotherProcessEqualsTheInProcessRun) {
   auto local = OdometryFeed::start(std::move(*local_source), feed_config(samples.size()));
   ASSERT_TRUE(local) << local.error().message;
 
-  auto participant = drivers::dds::Participant::create();
-  ASSERT_TRUE(participant) << participant.error().message;
   LatencyLog latency;
   FeedConfig remote_config = feed_config(samples.size());
   remote_config.observer = [&latency](const WrittenSample& w) { latency.add(w); };
-  const std::string topic = dds_testing::private_topic("/wheel/odom");
-  auto remote = OdometryFeed::subscribe(*participant, subscription(topic), remote_config);
+  auto remote = OdometryFeed::subscribe(crossing.participant, subscription(topic), remote_config);
   ASSERT_TRUE(remote) << remote.error().message;
-  ChildProcess node(node_command(topic, 0));
+  std::vector<std::string> command = node_command(topic, 0);
+  command.insert(command.end(), crossing.node_arguments.begin(), crossing.node_arguments.end());
+  ChildProcess node(command);
   ASSERT_TRUE(node.running());
+  if (crossing.while_the_node_plays) crossing.while_the_node_plays();
 
   // Both histories hold the whole drive before the VO starts, so that only the odometry's origin differs.
   // (wait_for returns at the end of the in-process feed's finite source.)
@@ -189,6 +201,7 @@ TEST(RemoteOdometry, VoWithOdometryFromAnotherProcessEqualsTheInProcessRun) {
   latency.print();
   EXPECT_GT(local_stats.samples, samples.size() * 9 / 10);
   EXPECT_GT(remote_stats.samples, local_stats.samples * 9 / 10) << "samples lost on loopback";
+  EXPECT_LE(remote_stats.samples, local_stats.samples) << "samples that the node did not send";
 
   auto make_run = [&]() {
     auto odometry = vo::StereoOdometry::create((*world)->calibration());
@@ -250,6 +263,14 @@ TEST(RemoteOdometry, VoWithOdometryFromAnotherProcessEqualsTheInProcessRun) {
   EXPECT_LT(max_prior_difference_m, 0.02);
   EXPECT_LT(max_difference_m, kTrajectoryToleranceM);
   EXPECT_GT(path_m, 5.0) << "the VO did not move";
+}
+
+TEST(RemoteOdometry, VoWithOdometryFromAnotherProcessEqualsTheInProcessRun) {
+  dds_testing::use_loopback_config();
+  auto participant = drivers::dds::Participant::create();
+  ASSERT_TRUE(participant) << participant.error().message;
+  expect_the_remote_run_equals_the_in_process_one(dds_testing::private_topic("/wheel/odom"),
+                                                  {std::move(*participant), {}, {}});
 }
 
 TEST(RemoteOdometry, AKilledAndRestartedNodeIsAFlaggedGapThatNoPriorCrosses) {
@@ -341,6 +362,39 @@ TEST(RemoteOdometry, AKilledAndRestartedNodeIsAFlaggedGapThatNoPriorCrosses) {
   // As in the lockstep test: equal but for the interpolation across samples lost on the way, and the
   // restarted node maps the DSP clock afresh (1 ms of mapping error moves a 10 Hz delta by ~1.3 mm).
   EXPECT_LT(max_difference_m, 0.02);
+}
+
+// Issue 24: the node and this process as enclaves of one keystore, while an unsecured ravon-odom-node in
+// the same domain publishes a fake drive on the same topic at 100 Hz. Last in this file: once a process
+// has a secured participant, Cyclone refuses it an unsecured one (ctest runs each test on its own).
+TEST(RemoteOdometry, SecuredTheRunIsTheSameAndAnUnsecuredInjectorChangesNothing) {
+  dds_testing::use_loopback_config();
+  const std::string topic = dds_testing::private_topic("/wheel/odom");
+  dds_testing::TestKeystore keys;
+  ASSERT_TRUE(keys.created()) << keys.created().error().message;
+  ASSERT_TRUE(keys.add("/ravon/odom_node", {{topic, std::string(drivers::dds::kTimeHealthTopic)}, {}}));
+  ASSERT_TRUE(keys.add("/ravon/vo", {{}, {topic}}));
+  auto participant = drivers::dds::keystore::create_participant(keys.settings("/ravon/vo"));
+  ASSERT_TRUE(participant) << participant.error().message;
+
+  const std::vector<std::string> fake_drive{RAVON_ODOM_NODE, "--topic", topic,     "--rate", "100",
+                                            "--drive",       "circle",  "--speed", "3"};
+  std::unique_ptr<ChildProcess> injector;
+  std::optional<int> blind_exit;
+  const auto inject = [&] {
+    injector = std::make_unique<ChildProcess>(fake_drive);
+    // The same node told to wait for a subscriber finds none: it sees no secured reader of the topic.
+    std::vector<std::string> waiting = fake_drive;
+    waiting.insert(waiting.end(), {"--wait-for-subscriber", "3"});
+    blind_exit = ChildProcess(waiting).wait(20s);
+  };
+  expect_the_remote_run_equals_the_in_process_one(
+      topic, {std::move(*participant),
+              {"--keystore", keys.root().string(), "--enclave", "/ravon/odom_node"},
+              inject});
+  ASSERT_TRUE(injector && injector->running());
+  EXPECT_EQ(injector->stop(), 0) << "the injector did not run through";
+  EXPECT_EQ(blind_exit, 1) << "the unsecured node saw a subscriber";
 }
 
 }  // namespace

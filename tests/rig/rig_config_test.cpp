@@ -261,6 +261,25 @@ TEST(ParseRig, DdsRefusesRelativeTopicsAndSlashedOrEqualFrames) {
               HasSubstr("dds.base_frame: must differ from odom_frame"));
 }
 
+TEST(ParseRig, DdsSecurityNamesAKeystoreBesideTheRigAndAnEnclave) {
+  auto unsecured = parse(kMinimal);
+  ASSERT_TRUE(unsecured) << unsecured.error().message;
+  EXPECT_TRUE(unsecured->dds.security.keystore.empty());
+  EXPECT_TRUE(unsecured->dds.security.enclave.empty());
+  auto rig = parse(std::string(kMinimal) + "dds:\n  security:\n    keystore: keys\n    enclave: /ravon/vo\n");
+  ASSERT_TRUE(rig) << rig.error().message;
+  EXPECT_EQ(rig->dds.security.keystore, std::filesystem::path("/rigs/keys"));
+  EXPECT_EQ(rig->dds.security.enclave, "/ravon/vo");
+}
+
+TEST(ParseRig, DdsSecurityRefusesAHalfSettingAndARelativeEnclave) {
+  EXPECT_THAT(error_of(std::string(kMinimal) + "dds:\n  security:\n    keystore: keys\n"),
+              HasSubstr("dds.security: needs both keystore and enclave"));
+  EXPECT_THAT(
+      error_of(std::string(kMinimal) + "dds:\n  security:\n    keystore: keys\n    enclave: ravon/vo\n"),
+      HasSubstr("dds.security.enclave: expected a ROS 2 enclave name"));
+}
+
 TEST(LoadRig, MissingFileIsAnIoError) {
   auto rig = load_rig("/nonexistent/rig.yaml");
   ASSERT_FALSE(rig);

@@ -1,5 +1,6 @@
-// What ravon-vo publishes: ROS 2 topic names and frame ids. The names are checked here by their form only;
-// drivers/dds refuses a topic name it cannot map when the publisher is created.
+// What ravon-vo publishes: ROS 2 topic names and frame ids, and the DDS Security enclave it runs as. The
+// names are checked here by their form only; drivers/dds refuses a topic name it cannot map when the
+// publisher is created, and drivers/dds/keystore an enclave it cannot open.
 #include "read_helpers.hpp"
 #include "sections.hpp"
 
@@ -27,9 +28,23 @@ void read_frame(YamlSection& section, const std::string& key, std::string& frame
   frame = name;
 }
 
+void read_security(YamlSection section, const std::filesystem::path& base_dir, DdsSecurityConfig& security) {
+  read_path(section, "keystore", base_dir, security.keystore, false);
+  std::string enclave;
+  if (section.optional("enclave", enclave)) {
+    if (!enclave.empty() && enclave.front() == '/')
+      security.enclave = enclave;
+    else
+      section.error("enclave", "expected a ROS 2 enclave name such as /ravon/vo, got '" + enclave + "'");
+  }
+  if (security.keystore.empty() != security.enclave.empty())
+    section.error("needs both keystore and enclave, or neither (unsecured)");
+  section.finish();
+}
+
 }  // namespace
 
-void read_dds(YamlSection section, DdsConfig& dds) {
+void read_dds(YamlSection section, const std::filesystem::path& base_dir, DdsConfig& dds) {
   section.optional("publish", dds.publish);
   read_topic(section, "vo_topic", dds.vo_topic);
   read_topic(section, "status_topic", dds.status_topic);
@@ -38,6 +53,7 @@ void read_dds(YamlSection section, DdsConfig& dds) {
   read_frame(section, "odom_frame", dds.odom_frame);
   read_frame(section, "base_frame", dds.base_frame);
   if (dds.odom_frame == dds.base_frame) section.error("base_frame", "must differ from odom_frame");
+  read_security(section.section("security"), base_dir, dds.security);
   section.finish();
 }
 

@@ -123,7 +123,7 @@ hal::Result<RigConfig> parse_rig(std::string_view text, std::string file_name,
   detail::read_time(top.section("time"), rig.time);
   detail::read_vo(top.section("vo"), rig.vo);
   detail::read_filter(top.section("filter"), rig.filter);
-  detail::read_dds(top.section("dds"), rig.dds);
+  detail::read_dds(top.section("dds"), base_dir, rig.dds);
   detail::read_map(top.section("map"), rig.map);
   top.finish();
   if (errors->empty()) check_combination(top, rig);

@@ -24,7 +24,7 @@ void read_extrinsics(YamlSection section, hal::RigidTransform& vehicle_from_came
 void read_time(YamlSection section, TimeConfig& time);
 void read_vo(YamlSection section, vo::OdometryParams& params);
 void read_filter(YamlSection section, FilterConfig& filter);
-void read_dds(YamlSection section, DdsConfig& dds);
+void read_dds(YamlSection section, const std::filesystem::path& base_dir, DdsConfig& dds);
 void read_map(YamlSection section, MapConfig& map);
 
 }  // namespace ravon::rig::detail

@@ -80,6 +80,13 @@ struct MapConfig {
 };
 
 // What ravon-vo publishes over DDS (drivers/dds/README.md): ROS 2 topic names and REP 105 frame ids.
+// DDS Security: this program's enclave of an SROS2 keystore (ravon-keystore makes one). Both empty: the
+// participant runs unsecured.
+struct DdsSecurityConfig {
+  std::filesystem::path keystore;
+  std::string enclave;  // a ROS 2 enclave name, e.g. /ravon/vo
+};
+
 struct DdsConfig {
   bool publish = true;  // ravon-vo --no-publish turns it off too
   std::string vo_topic = "/vo/odom";
@@ -88,6 +95,7 @@ struct DdsConfig {
   std::string map_topic = "/local_map";  // the local obstacle map (ravon-vo --map)
   std::string odom_frame = "odom";       // the VO's world: the vehicle where the run started
   std::string base_frame = "base_link";
+  DdsSecurityConfig security;
 };
 
 struct RigConfig {
