@@ -10,6 +10,14 @@
 # in step with its images, on an SLCAN adapter emulated on a pty at the rig's can.device (bench.yaml:
 # /tmp/ravon-bench-slcan); --dsp slcan leaves the rig's SLCAN adapter to an emulator that --dsp-command
 # starts.
+#
+# --odometry-dds: ravon-odom-node reads that SLCAN adapter in a process of its own and publishes /odom over
+# DDS, and ravon-vo takes its odometry from there; with --secure both are enclaves of a keystore made in
+# the log folder (ravon-keystore). --map turns on ravon-vo's local map. The figures then also come per
+# 10-minute block of the run, from frames.csv: the frames, those without odometry, and the latency from
+# the pair's arrival to its pose, p50 and p99.
+#
+#   sudo scripts/soak.sh --minutes 60 --odometry-dds --secure --map
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$(pwd)
@@ -19,7 +27,11 @@ build=build/default
 rig=apps/rig/examples/bench.yaml
 dsp=fake-stereo
 dsp_command=""
-sample_s=30
+odometry_dds=0
+secure=0
+map=0
+sample_s=60
+block_s=600
 usage() {
   cat <<EOF
 usage: $0 [--minutes N] [--build DIR] [--rig FILE] [--dsp fake-stereo|slcan] [--dsp-command CMD]
@@ -28,6 +40,9 @@ usage: $0 [--minutes N] [--build DIR] [--rig FILE] [--dsp fake-stereo|slcan] [--
   --rig FILE       rig file for ravon-vo --config (default $rig)
   --dsp fake-stereo  ravon-fake-stereo serves the simulated DSP at the rig's can.device (default)
   --dsp slcan        the rig's SLCAN adapter; --dsp-command CMD starts the DSP emulator serving it
+  --odometry-dds   ravon-odom-node reads the DSP and publishes /odom over DDS; ravon-vo subscribes
+  --secure         with --odometry-dds: both as enclaves of a fresh keystore (DDS Security, ENCRYPT)
+  --map            ravon-vo builds the local obstacle map (--map)
 EOF
 }
 while (($#)); do
@@ -37,6 +52,9 @@ while (($#)); do
     --rig) rig="$2"; shift 2 ;;
     --dsp) dsp="$2"; shift 2 ;;
     --dsp-command) dsp_command="$2"; shift 2 ;;
+    --odometry-dds) odometry_dds=1; shift ;;
+    --secure) secure=1; shift ;;
+    --map) map=1; shift ;;
     -h | --help) usage; exit 0 ;;
     *) echo "unknown argument: $1" >&2; usage >&2; exit 2 ;;
   esac
@@ -44,9 +62,13 @@ done
 [[ "$minutes" =~ ^[0-9]+$ && "$minutes" -gt 0 ]] || { echo "--minutes needs a whole number > 0" >&2; exit 2; }
 [[ "$dsp" == fake-stereo || "$dsp" == slcan ]] || { echo "--dsp is fake-stereo or slcan, not '$dsp'" >&2; exit 2; }
 
+((secure == 0 || odometry_dds == 1)) || { echo "--secure needs --odometry-dds" >&2; exit 2; }
+
 vo="$build/apps/ravon-vo/ravon-vo"
 fake="$build/apps/ravon-fake-stereo/ravon-fake-stereo"
-for program in "$vo" "$fake"; do
+node="$build/apps/ravon-odom-node/ravon-odom-node"
+keystore_app="$build/apps/ravon-keystore/ravon-keystore"
+for program in "$vo" "$fake" "$node" "$keystore_app"; do
   [[ -x "$program" ]] || { echo "$program is missing: build it first (cmake --build $build)" >&2; exit 1; }
 done
 if ! "$vo" --help 2>&1 | grep -q -- '--config'; then
@@ -73,11 +95,14 @@ for address in "${addresses[@]}"; do
   fi
 done
 
+# The rig's can.device, where the SLCAN driver (ravon-vo's, or ravon-odom-node's) opens the adapter.
+device=$(awk '/^can:/{c=1; next} c && /^ *device:/{print $2; exit} /^[a-z]/{c=0}' "$rig")
+if [[ -z "$device" && ("$dsp" == fake-stereo || "$odometry_dds" == 1) ]]; then
+  echo "$rig: --dsp fake-stereo and --odometry-dds need an SLCAN can.device in the rig" >&2
+  exit 1
+fi
 fake_dsp=()
 if [[ "$dsp" == fake-stereo ]]; then
-  # The rig's can.device, where ravon-vo's SLCAN driver opens the adapter.
-  device=$(awk '/^can:/{c=1; next} c && /^ *device:/{print $2; exit} /^[a-z]/{c=0}' "$rig")
-  [[ -n "$device" ]] || { echo "$rig: --dsp fake-stereo needs an SLCAN can.device in the rig" >&2; exit 1; }
   fake_dsp=(--dsp-pty "$device")
 elif [[ -n "$dsp_command" ]]; then
   bash -c "$dsp_command" >"$work/dsp.log" 2>&1 &
@@ -95,25 +120,53 @@ for ((i = 0; i < 600; ++i)); do
 done
 grep -q '^ready' "$work/fake-stereo.log" || { echo "ravon-fake-stereo not ready after 600 s" >&2; exit 1; }
 
-"$vo" --config "$rig" --no-display --output "$work/vo-out" >"$work/vo.log" 2>&1 &
+vo_options=()
+((map)) && vo_options+=(--map)
+node_pid=""
+if ((odometry_dds)); then
+  # The rig's wheels and DSP latency, for the node's decoder (ravon-vo reads them from the rig itself).
+  wheel() { awk -v key="$1" '/^wheels:/{w=1; next} w && $1 == key":" {print $2; exit} /^[a-z]/{w=0}' "$rig"; }
+  dsp_latency_ms=$(awk '/^time:/{t=1; next} t && $1 == "dsp_latency_ms:" {print $2; exit} /^[a-z]/{t=0}' "$rig")
+  node_options=(--source slcan --slcan-device "$device" --wheel-radius "$(wheel wheel_radius_m)"
+    --ticks-per-revolution "$(wheel ticks_per_revolution)" --wheelbase "$(wheel wheelbase_m)"
+    --track "$(wheel track_m)" --dsp-latency-us "$(awk -v ms="${dsp_latency_ms:-0}" 'BEGIN {print ms * 1000}')")
+  if ((secure)); then
+    "$keystore_app" create "$work/keystore" >/dev/null
+    "$keystore_app" create-enclave "$work/keystore" /ravon/odom_node --for ravon-odom-node >/dev/null
+    "$keystore_app" create-enclave "$work/keystore" /ravon/vo --for ravon-vo >/dev/null
+    node_options+=(--keystore "$work/keystore" --enclave /ravon/odom_node)
+    vo_options+=(--keystore "$work/keystore" --enclave /ravon/vo)
+  fi
+  "$node" "${node_options[@]}" </dev/null >"$work/odom-node.log" 2>&1 &
+  node_pid=$!
+  pids+=($node_pid)
+  vo_options+=(--odometry-dds /odom)
+fi
+
+"$vo" --config "$rig" --no-display --output "$work/vo-out" "${vo_options[@]}" >"$work/vo.log" 2>&1 &
 vo_pid=$!
 pids+=($vo_pid)
-rss_kb() { awk '/^VmRSS:/{print $2}' "/proc/$vo_pid/status" 2>/dev/null; }
+rss_of() { awk '/^VmRSS:/{print $2}' "/proc/$1/status" 2>/dev/null; }
+rss_kb() { rss_of "$vo_pid"; }
+rss_line() { echo "VmRSS ravon-vo $(rss_kb) kB${node_pid:+, ravon-odom-node $(rss_of "$node_pid") kB}"; }
 sleep 5  # past the start-up (calibration, first frames), so that the first sample is the running size
 kill -0 "$vo_pid" 2>/dev/null || { echo "ravon-vo ended at start:" >&2; cat "$work/vo.log" >&2; exit 1; }
 rss_start=$(rss_kb)
-echo "t=0 s  VmRSS ${rss_start} kB" | tee "$work/rss.txt"
+echo "t=0 s  $(rss_line)" | tee "$work/rss.txt"
 end=$((SECONDS + minutes * 60))
 next=$((SECONDS + sample_s))
 elapsed=0
 while ((SECONDS < end)); do
   sleep 1
   kill -0 "$vo_pid" 2>/dev/null || { echo "ravon-vo ended early, see $work/vo.log" >&2; tail -20 "$work/vo.log" >&2; exit 1; }
+  if [[ -n "$node_pid" ]] && ! kill -0 "$node_pid" 2>/dev/null; then
+    echo "ravon-odom-node ended early, see $work/odom-node.log" >&2; tail -20 "$work/odom-node.log" >&2; exit 1
+  fi
   if ((SECONDS >= next)); then
     elapsed=$((elapsed + sample_s))
     rss=$(rss_kb)
     ((elapsed == sample_s)) && rss_warm=$rss
-    echo "t=${elapsed} s  VmRSS ${rss} kB" | tee -a "$work/rss.txt"
+    echo "t=${elapsed} s  $(rss_line)" | tee -a "$work/rss.txt"
     next=$((next + sample_s))
   fi
 done
@@ -137,10 +190,21 @@ p99_exposure=$(sed -n -E 's/^latency exposure -> pose: .*p99 ([0-9.]+) ms.*/\1/p
 p99_receive=$(sed -n -E 's/^latency receive -> pose: .*p99 ([0-9.]+) ms.*/\1/p' <<<"$summary")
 echo "=== soak figures ($minutes min, $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg))"
 echo "RSS start ${rss_start} kB, end ${rss_end} kB, growth $((rss_end - rss_start)) kB"
-# The first 30 s fill the queues, OpenCV's buffers and the pyramids: growth after that is what a leak shows.
+# The first minute fills the queues, OpenCV's buffers and the pyramids: growth after that is what a leak
+# shows.
 [[ -n "${rss_warm:-}" ]] && echo "RSS at ${sample_s} s ${rss_warm} kB, growth from there to the end $((rss_end - rss_warm)) kB"
 echo "frames processed: ${frames:-?}, of which without the odometry (vision only): ${vision_only:-?}"
 echo "drops (pipeline queues): $drops"
 echo "latency p99: exposure -> pose ${p99_exposure:-?} ms, receive -> pose ${p99_receive:-?} ms"
+# Per block of the run (image time from the first frame): frames, without odometry, arrival-to-pose p50/p99.
+echo "per $((block_s / 60))-minute block: frames, without odometry, latency receive -> pose p50 and p99 (ms)"
+awk -F, -v block="$block_s" '
+  NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  { if (t0 == "") t0 = $col["t_s"]; print int(($col["t_s"] - t0) / block), ($col["odometry"] == "\"ok\"" ? 0 : 1), $col["receive_to_pose_ms"] }
+' "$work/vo-out/frames.csv" | sort -k1,1n -k3,3g | awk '
+  function report() { if (n) printf "  block %d: %d frames, %d without odometry, p50 %.1f, p99 %.1f\n", b, n, off, v[int(0.5 * (n - 1)) + 1], v[int(0.99 * (n - 1)) + 1] }
+  $1 != b || NR == 1 { report(); b = $1; n = 0; off = 0 }
+  { v[++n] = $3; off += $2 }
+  END { report() }'
 echo "RSS samples: $work/rss.txt; logs: $work/"
 exit "$vo_rc"
