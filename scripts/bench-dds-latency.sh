@@ -15,7 +15,7 @@ export CYCLONEDDS_URI=file://$root/drivers/dds/config/loopback.xml
 work=$(mktemp -d /tmp/ravon-bench-dds-latency.XXXXXX)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 for address in 127.0.9.1 127.0.9.2; do
-  ip -4 addr show dev lo | grep -q "inet $address/" || ip addr add "$address/8" dev lo
+  ip -4 addr show dev lo | grep "inet $address/" >/dev/null || ip addr add "$address/8" dev lo
 done
 
 cat >"$work/bench.yaml" <<YAML

@@ -89,7 +89,8 @@ echo "soak: $minutes min, logs in $work"
 addresses=($(awk '/^cameras:/{c=1} c && /^ *id:/{print $2} /^[a-z]/ && !/^cameras:/{c=0}' "$rig"))
 ((${#addresses[@]} == 2)) || { echo "$rig: expected cameras.left.id and cameras.right.id addresses" >&2; exit 1; }
 for address in "${addresses[@]}"; do
-  if ! ip -4 addr show dev lo | grep -q "inet $address/"; then
+  # grep -q would quit early and fail the pipeline (pipefail) with ip's SIGPIPE on a long address list.
+  if ! ip -4 addr show dev lo | grep "inet $address/" >/dev/null; then
     ip addr add "$address/8" dev lo 2>/dev/null ||
       { echo "cannot add $address to lo (needs root): ip addr add $address/8 dev lo" >&2; exit 1; }
   fi
