@@ -25,3 +25,6 @@ ravon_add_test(can_sim_end_to_end_tests SOURCES sim_end_to_end_test.cpp LINKS ra
 ravon_add_test(can_ravon_odom_tests SOURCES ravon_odom_app_test.cpp LINKS ravon::can ravon::mocks_recording)
 target_compile_definitions(can_ravon_odom_tests PRIVATE RAVON_ODOM_BINARY="$<TARGET_FILE:ravon-odom>")
 add_dependencies(can_ravon_odom_tests ravon-odom)
+# 8000 foreign frames a second beside the DSP's samples, through SLCAN on a pty into CanSource.
+ravon_add_test(can_flood_tests SOURCES can_flood_test.cpp LINKS ravon::odometry_input ravon::mocks_can
+               LABELS threaded)

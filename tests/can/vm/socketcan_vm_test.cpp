@@ -8,6 +8,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
@@ -231,4 +233,69 @@ TEST(SocketCanVm, DspSamplesSurviveTheRealStack) {
   }
   EXPECT_EQ(samples, 50U);
   EXPECT_EQ(decoder.statistics().rejected_total(), 0U);
+}
+
+// Issue 24's flood on the real stack: 8000 foreign frames a second beside the DSP's 100 samples a second,
+// read without a kernel filter, so that the decoder sees and counts every foreign frame. A receive buffer
+// of 1 MiB (SocketCanConfig::receive_buffer_bytes) rides out the scheduling stalls of the emulated VM.
+TEST(SocketCanVm, AFloodOfForeignFramesLosesNoDspSampleAndIsCounted) {
+  SocketCanBus dsp_side(config_for("vcan0"));
+  SocketCanBus flood_side(config_for("vcan0"));
+  auto receiving = config_for("vcan0");
+  receiving.receive_buffer_bytes = 1 << 20;
+  SocketCanBus host_side(receiving);
+  ASSERT_TRUE(dsp_side.start() && flood_side.start() && host_side.start());
+  constexpr std::uint32_t kSamples = 200;  // 2 s
+  constexpr int kForeignPerSample = 80;
+  int foreign_sent = 0;
+  std::atomic<bool> done{false};
+  ravon::drivers::can::DspDecoder decoder;
+  double cpu_s = 0;
+  std::thread reader([&] {
+    timespec start{}, end{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &start);
+    for (;;) {
+      auto frame = host_side.receive(200ms);
+      if (frame) {
+        decoder.push(*frame);
+      } else if (done) {
+        break;
+      }
+    }
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &end);
+    cpu_s = static_cast<double>(end.tv_sec - start.tv_sec) +
+            static_cast<double>(end.tv_nsec - start.tv_nsec) * 1e-9;
+  });
+  const auto begin = std::chrono::steady_clock::now();
+  auto next = begin;
+  for (std::uint32_t i = 0; i < kSamples; ++i) {
+    ravon::hal::WheelSample sample;
+    sample.sequence = i;
+    sample.ticks = {50 * i, 50 * i, 50 * i, 50 * i};
+    sample.stamps.device = {.ticks = 10'000ULL * i + 1, .ticks_per_second = 1'000'000, .counter_bits = 32};
+    for (const auto& frame : ravon::drivers::can::dsp::encode_sample(sample))
+      EXPECT_TRUE(dsp_side.send(frame));
+    for (int k = 0; k < kForeignPerSample; ++k) {
+      while (!flood_side.send(classic(0x300 + static_cast<std::uint32_t>(k % 16))))
+        std::this_thread::sleep_for(100us);
+      ++foreign_sent;
+    }
+    next += 10ms;
+    std::this_thread::sleep_until(next);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  done = true;
+  reader.join();
+  const auto& statistics = decoder.statistics();
+  std::printf(
+      "vcan flood: %u DSP samples and %d foreign frames in %.1f s; decoded %llu samples, counted %llu "
+      "foreign frames, %llu dropped by the socket; the reading thread used %.1f %% of a (virtual) core\n",
+      kSamples, foreign_sent, wall_s, static_cast<unsigned long long>(statistics.samples),
+      static_cast<unsigned long long>(statistics.foreign_frames),
+      static_cast<unsigned long long>(host_side.statistics().drops), 100.0 * cpu_s / wall_s);
+  EXPECT_EQ(statistics.samples, kSamples);
+  EXPECT_EQ(statistics.missed_samples, 0U);
+  EXPECT_EQ(statistics.rejected_total(), 0U);
+  EXPECT_EQ(statistics.foreign_frames, static_cast<std::uint64_t>(foreign_sent));
+  EXPECT_EQ(host_side.statistics().drops, 0U);
 }
