@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -40,6 +41,15 @@ CanFrame classic(std::uint32_t id, std::uint8_t length = 8) {
   frame.length = length;
   for (std::size_t i = 0; i < length; ++i) frame.data[i] = static_cast<std::uint8_t>(id + i);
   return frame;
+}
+
+// The DSP's sample `i`: 10 ms apart on its microsecond clock.
+ravon::hal::WheelSample dsp_sample(std::uint32_t i, const std::array<std::int64_t, 4>& ticks) {
+  ravon::hal::WheelSample sample;
+  sample.sequence = i;
+  sample.ticks = ticks;
+  sample.stamps.device = {.ticks = 10'000ULL * i + 1, .ticks_per_second = 1'000'000, .counter_bits = 32};
+  return sample;
 }
 
 SocketCanConfig config_for(const char* interface,
@@ -216,11 +226,8 @@ TEST(SocketCanVm, DspSamplesSurviveTheRealStack) {
       "vcan0", {{.id = ravon::drivers::can::dsp::kWheelTicksId, .mask = 0x7FC, .extended = false}}));
   ASSERT_TRUE(dsp_side.start() && host_side.start());
   for (std::uint32_t i = 0; i < 50; ++i) {
-    ravon::hal::WheelSample sample;
-    sample.sequence = i;
-    sample.ticks = {100 * i, 100 * i, 99 * i, 101 * i};
-    sample.stamps.device = {.ticks = 10'000ULL * i + 1, .ticks_per_second = 1'000'000, .counter_bits = 32};
-    for (const auto& frame : ravon::drivers::can::dsp::encode_sample(sample))
+    for (const auto& frame :
+         ravon::drivers::can::dsp::encode_sample(dsp_sample(i, {100 * i, 100 * i, 99 * i, 101 * i})))
       ASSERT_TRUE(dsp_side.send(frame));
   }
   ravon::drivers::can::DspDecoder decoder;
@@ -269,11 +276,8 @@ TEST(SocketCanVm, AFloodOfForeignFramesLosesNoDspSampleAndIsCounted) {
   const auto begin = std::chrono::steady_clock::now();
   auto next = begin;
   for (std::uint32_t i = 0; i < kSamples; ++i) {
-    ravon::hal::WheelSample sample;
-    sample.sequence = i;
-    sample.ticks = {50 * i, 50 * i, 50 * i, 50 * i};
-    sample.stamps.device = {.ticks = 10'000ULL * i + 1, .ticks_per_second = 1'000'000, .counter_bits = 32};
-    for (const auto& frame : ravon::drivers::can::dsp::encode_sample(sample))
+    for (const auto& frame :
+         ravon::drivers::can::dsp::encode_sample(dsp_sample(i, {50 * i, 50 * i, 50 * i, 50 * i})))
       EXPECT_TRUE(dsp_side.send(frame));
     for (int k = 0; k < kForeignPerSample; ++k) {
       while (!flood_side.send(classic(0x300 + static_cast<std::uint32_t>(k % 16))))
