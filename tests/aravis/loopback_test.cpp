@@ -89,10 +89,13 @@ TEST_F(ByteIdentical, DeliversPairsIdenticalToTheSourceWithMonotonicPairedStamps
     last_stamp = left;
     last_sequence = pair->sequence;
   }
+  // Aravis's own buffer counts are read after each buffer is handed on, and once more at stop: before
+  // stop() the last delivered buffer may not be counted yet.
+  (*camera)->stop();
   const RigStatistics statistics = (*camera)->rig_statistics();
   EXPECT_GE(statistics.pairing.pairs, static_cast<std::uint64_t>(kPairs));
+  EXPECT_GE(statistics.left.frames, static_cast<std::uint64_t>(kPairs));
   EXPECT_GE(statistics.left.completed, static_cast<std::uint64_t>(kPairs));
-  (*camera)->stop();
 }
 
 class SimulatedWorld : public Loopback {
