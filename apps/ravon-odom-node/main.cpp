@@ -95,10 +95,7 @@ int run(const Options& options, const sigset_t& signals) {
     spdlog::error("cannot join the DDS domain: {}", participant.error().message);
     return 1;
   }
-  if (security.secured())
-    spdlog::info("{}", drivers::dds::keystore::describe(security));
-  else
-    spdlog::warn("{}", drivers::dds::keystore::describe(security));
+  drivers::dds::keystore::announce(security);
   auto publisher = drivers::dds::OdometryPublisher::create(*participant, options.publisher);
   if (!publisher) {
     spdlog::error("cannot publish odometry: {}", publisher.error().message);

@@ -1,7 +1,5 @@
 #include "rig_setup.hpp"
 
-#include <spdlog/spdlog.h>
-
 #include "drivers/aravis/stereo_camera.hpp"
 #include "mocks/dataset/opencv_stereo_calibration.hpp"
 #include "odometry_input/rig_source.hpp"
@@ -76,10 +74,7 @@ hal::Status join_dds(Setup& setup) {
   auto participant = drivers::dds::keystore::create_participant(setup.security);
   if (!participant) return tl::unexpected(participant.error());
   setup.participant.emplace(std::move(*participant));
-  if (setup.security.secured())
-    spdlog::info("{}", drivers::dds::keystore::describe(setup.security));
-  else
-    spdlog::warn("{}", drivers::dds::keystore::describe(setup.security));
+  drivers::dds::keystore::announce(setup.security);
   return {};
 }
 

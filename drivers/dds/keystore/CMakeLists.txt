@@ -16,4 +16,4 @@ ravon_add_library(NAME dds_keystore FOLDER ${CMAKE_CURRENT_SOURCE_DIR} SOURCES
   src/open_enclave.cpp
   src/list_enclaves.cpp
   src/secure_participant.cpp)
-target_link_libraries(ravon_dds_keystore PUBLIC ravon::hal ravon::dds PRIVATE OpenSSL::Crypto LibXml2::LibXml2)
+target_link_libraries(ravon_dds_keystore PUBLIC ravon::hal ravon::dds PRIVATE OpenSSL::Crypto LibXml2::LibXml2 spdlog::spdlog)

@@ -1,5 +1,7 @@
 #include "drivers/dds/keystore/secure_participant.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cstdlib>
 
 #include "drivers/dds/keystore/keystore.hpp"
@@ -26,6 +28,13 @@ std::string describe(const SecuritySettings& settings) {
     return "DDS security is off: no enclave given (dds.security in the rig file, --enclave, or ROS 2's "
            "ROS_SECURITY_* variables), so any computer on the network can join this DDS domain";
   return "DDS security on: enclave " + settings.enclave + " of the keystore " + settings.keystore.string();
+}
+
+void announce(const SecuritySettings& settings) {
+  if (settings.secured())
+    spdlog::info("{}", describe(settings));
+  else
+    spdlog::warn("{}", describe(settings));
 }
 
 hal::Result<Participant> create_participant(const SecuritySettings& settings, dds_domainid_t domain) {

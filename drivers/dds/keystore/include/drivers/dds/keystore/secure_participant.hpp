@@ -21,6 +21,8 @@ SecuritySettings with_ros_environment(SecuritySettings settings);
 
 // One line for the program's start: which enclave it runs as, or that it runs unsecured.
 std::string describe(const SecuritySettings& settings);
+// Logs describe(settings) once: as information when secured, as a warning when not.
+void announce(const SecuritySettings& settings);
 
 // Unsecured where `settings` names neither a keystore nor an enclave. Otherwise the enclave's files are
 // checked first (open_enclave: the error names the file and what is wrong with it), then the participant
