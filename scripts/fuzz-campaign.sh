@@ -13,7 +13,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 seconds=60
 build=build/relfuzz
-targets="rig_yaml dsp_codec slcan_line kitti euroc recording"
+targets="rig_yaml dsp_codec ptu_codec slcan_line kitti euroc recording permissions_xml"
 merge=1
 build_first=1
 usage() {

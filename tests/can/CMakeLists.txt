@@ -1,5 +1,6 @@
-ravon_add_test(can_codec_tests SOURCES dsp_codec_test.cpp dsp_decoder_test.cpp dbc_test.cpp LINKS ravon::can)
-target_compile_definitions(can_codec_tests PRIVATE RAVON_DSP_DBC="${RAVON_DSP_DBC}")
+ravon_add_test(can_codec_tests SOURCES dsp_codec_test.cpp dsp_decoder_test.cpp ptu_codec_test.cpp ptu_decoder_test.cpp
+               dbc_test.cpp LINKS ravon::can)
+target_compile_definitions(can_codec_tests PRIVATE RAVON_DSP_DBC="${RAVON_DSP_DBC}" RAVON_PTU_DBC="${RAVON_PTU_DBC}")
 ravon_add_test(can_kinematics_tests SOURCES wheel_odometry_test.cpp LINKS ravon::can)
 ravon_add_test(can_slcan_protocol_tests SOURCES slcan_protocol_test.cpp LINKS ravon::can)
 ravon_add_test(can_slcan_pty_tests SOURCES slcan_bus_test.cpp LINKS ravon::can LABELS threaded)

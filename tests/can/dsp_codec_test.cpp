@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "drivers/can/dsp_protocol.hpp"
+#include "drivers/can/frame_fields.hpp"
 
 namespace dsp = ravon::drivers::can::dsp;
 using ravon::hal::CanFrame;
@@ -124,6 +125,6 @@ TEST(DspCodec, ChecksumIsCrc8SaeJ1850OverIdentifierAndPayload) {
   ASSERT_EQ(bit_serial_crc({'1', '2', '3', '4', '5', '6', '7', '8', '9'}),
             0x4B);  // the catalogued check value
   const std::uint8_t payload[7] = {0x10, 0x32, 0x54, 0x76, 0x98, 0xBA, 0xDC};
-  EXPECT_EQ(dsp::checksum(0x182, payload),
+  EXPECT_EQ(ravon::drivers::can::checksum(0x182, payload),
             bit_serial_crc({0x82, 0x01, 0x10, 0x32, 0x54, 0x76, 0x98, 0xBA, 0xDC}));
 }

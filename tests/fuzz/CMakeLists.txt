@@ -49,6 +49,7 @@ endif()
 
 ravon_add_fuzzer(rig_yaml SOURCES rig_yaml_fuzz.cpp LINKS ravon::rig)
 ravon_add_fuzzer(dsp_codec SOURCES dsp_codec_fuzz.cpp LINKS ravon::can)
+ravon_add_fuzzer(ptu_codec SOURCES ptu_codec_fuzz.cpp LINKS ravon::can)
 ravon_add_fuzzer(slcan_line SOURCES slcan_line_fuzz.cpp LINKS ravon::can)
 ravon_add_fuzzer(kitti SOURCES kitti_fuzz.cpp LINKS ravon::mocks_dataset)
 ravon_add_fuzzer(euroc SOURCES euroc_fuzz.cpp LINKS ravon::mocks_dataset)

@@ -7,12 +7,13 @@
 //   0x181 DSP_Steering     four 12-bit signed steering angles, 1 mrad per bit, left positive
 //   0x182 DSP_TimeStatus   32-bit wrapping microsecond time stamp, 16 status flags
 // Every frame ends with the sample counter (byte 6) and a CRC-8 (byte 7) over the identifier and
-// bytes 0-6. All signals are little-endian (Intel) bit fields.
+// bytes 0-6. All signals are little-endian (Intel) bit fields (drivers/can/frame_fields.hpp).
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <tl/expected.hpp>
 
+#include "drivers/can/frame_fields.hpp"
 #include "hal/can.hpp"
 #include "hal/wheels.hpp"
 
@@ -21,7 +22,7 @@ namespace ravon::drivers::can::dsp {
 inline constexpr std::uint32_t kWheelTicksId = 0x180;
 inline constexpr std::uint32_t kSteeringId = 0x181;
 inline constexpr std::uint32_t kTimeStatusId = 0x182;
-inline constexpr std::uint8_t kFrameLength = 8;
+inline constexpr std::uint8_t kFrameLength = kSealedFrameLength;
 
 inline constexpr int kTickBits = 12;
 inline constexpr std::uint32_t kTickModulus = 1U << kTickBits;
@@ -69,10 +70,6 @@ struct TimeStatusFrame {
   std::uint8_t counter = 0;
 };
 
-// CRC-8 SAE J1850 (polynomial 0x1D, initial 0xFF, final XOR 0xFF) over the 11-bit identifier
-// (low byte, then high byte) and the first seven payload bytes.
-std::uint8_t checksum(std::uint32_t id, const std::uint8_t* payload7);
-
 hal::CanFrame encode(const WheelTicksFrame& frame);
 hal::CanFrame encode(const SteeringFrame& frame);
 hal::CanFrame encode(const TimeStatusFrame& frame);
@@ -89,9 +86,5 @@ std::array<hal::CanFrame, 3> encode_sample(const hal::WheelSample& sample);
 // Steering angle <-> raw 12-bit value; out-of-range angles saturate.
 std::int16_t steering_to_raw(double radians);
 double steering_from_raw(std::int16_t raw);
-
-// Bit-field access in Intel (little-endian) order, as a DBC `@1` signal describes it.
-std::uint64_t read_bits(const std::uint8_t* data, int start_bit, int length);
-void write_bits(std::uint8_t* data, int start_bit, int length, std::uint64_t value);
 
 }  // namespace ravon::drivers::can::dsp
