@@ -79,6 +79,7 @@ hal::Status join_dds(Setup& setup) {
 }
 
 hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::string>& dds_odometry_topic) {
+  if (auto fixed = rig::require_fixed_cameras(rig, "ravon-vo"); !fixed) return tl::unexpected(fixed.error());
   Setup setup;
   setup.security =
       drivers::dds::keystore::with_ros_environment({rig.dds.security.keystore, rig.dds.security.enclave});

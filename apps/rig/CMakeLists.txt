@@ -7,7 +7,9 @@ add_library(
   src/camera_section.cpp
   src/calibration_section.cpp
   src/can_section.cpp
+  src/mounting.cpp
   src/extrinsics_section.cpp
+  src/head_section.cpp
   src/time_section.cpp
   src/vo_section.cpp
   src/dds_section.cpp

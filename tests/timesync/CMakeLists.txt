@@ -1,6 +1,7 @@
 ravon_add_test(timesync_tests
   SOURCES counter_unwrapper_test.cpp clock_mapper_test.cpp se2_test.cpp odometry_history_test.cpp
-          frame_pairer_test.cpp chrony_tracking_test.cpp system_clock_step_detector_test.cpp
+          head_kinematics_test.cpp head_pose_history_test.cpp frame_pairer_test.cpp chrony_tracking_test.cpp
+          system_clock_step_detector_test.cpp
   LINKS ravon::timesync)
 
 ravon_add_test(timesync_threaded_tests SOURCES concurrency_test.cpp LINKS ravon::timesync LABELS threaded)

@@ -298,6 +298,10 @@ int main(int argc, char** argv) {
       spdlog::error("{}", rig.error().message);
       return 2;
     }
+    if (auto fixed = rig::require_fixed_cameras(*rig, "ravon-replay"); !fixed) {
+      spdlog::error("{}", fixed.error().message);
+      return 2;
+    }
     options.wheels = rig->wheels;
     options.vo = rig->vo;
     options.decoder = rig->can.decoder;

@@ -86,9 +86,14 @@ void check_combination(YamlSection& top, RigConfig& rig) {
     top.error("cameras",
               std::string("used only when source.kind is gige, not ") + to_string(rig.source.kind));
   if (gige && !rig.calibration) top.error("calibration", "required when source.kind is gige");
-  if (gige && !rig.vehicle_from_camera)
+  if (gige && !rig.vehicle_from_camera && !rig.head)
     top.error("extrinsics",
-              "required when source.kind is gige (a calibration's body frame is not the vehicle's)");
+              "required when source.kind is gige (a calibration's body frame is not the vehicle's), unless "
+              "head gives the cameras' pan/tilt chain");
+  if (rig.head && rig.vehicle_from_camera)
+    top.error("head",
+              "given together with extrinsics, which it replaces: the pan/tilt chain moves the "
+              "cameras (its tilt_from_camera mounts them); remove extrinsics");
   const bool has_can = rig.can.backend != CanBackend::kNone;
   if (has_can && !rig.wheels)
     top.error("wheels", std::string("required with can.backend ") + to_string(rig.can.backend));
@@ -120,6 +125,7 @@ hal::Result<RigConfig> parse_rig(std::string_view text, std::string file_name,
   if (top.has("wheels")) detail::read_wheels(top.section("wheels"), rig.wheels.emplace());
   if (top.has("extrinsics"))
     detail::read_extrinsics(top.section("extrinsics"), rig.vehicle_from_camera.emplace());
+  if (top.has("head")) detail::read_head(top.section("head"), rig.head.emplace());
   detail::read_time(top.section("time"), rig.time);
   detail::read_vo(top.section("vo"), rig.vo);
   detail::read_filter(top.section("filter"), rig.filter);
@@ -138,6 +144,15 @@ hal::Result<RigConfig> load_rig(const std::filesystem::path& file) {
   text << in.rdbuf();
   if (in.bad()) return hal::make_error(hal::ErrorCode::kIo, file.string() + ": read failed");
   return parse_rig(text.str(), file.string(), std::filesystem::absolute(file).parent_path());
+}
+
+hal::Status require_fixed_cameras(const RigConfig& rig, std::string_view program) {
+  if (!rig.head) return {};
+  return hal::make_error(hal::ErrorCode::kConfig,
+                         "rig '" + rig.name + "': head: puts the cameras on a pan/tilt unit, which " +
+                             std::string(program) +
+                             " does not follow yet; it would take the moving cameras for fixed ones. Mount "
+                             "them fixed and give extrinsics: instead");
 }
 
 }  // namespace ravon::rig

@@ -21,6 +21,7 @@ void read_calibration(YamlSection section, const std::filesystem::path& base_dir
 void read_can(YamlSection section, const std::filesystem::path& base_dir, CanConfig& can);
 void read_wheels(YamlSection section, drivers::can::WheelGeometry& wheels);
 void read_extrinsics(YamlSection section, hal::RigidTransform& vehicle_from_camera);
+void read_head(YamlSection section, hal::PanTiltChain& chain);
 void read_time(YamlSection section, TimeConfig& time);
 void read_vo(YamlSection section, vo::OdometryParams& params);
 void read_filter(YamlSection section, FilterConfig& filter);

@@ -14,6 +14,7 @@
 #include "drivers/can/socketcan_bus.hpp"
 #include "drivers/can/wheel_geometry.hpp"
 #include "hal/geometry.hpp"
+#include "hal/pan_tilt_chain.hpp"
 #include "hal/result.hpp"
 #include "local_map/params.hpp"
 #include "mocks/sim/config.hpp"
@@ -107,8 +108,11 @@ struct RigConfig {
   CanConfig can;
   std::optional<drivers::can::WheelGeometry> wheels;  // present unless can.backend is kNone
   // Maps points of the left camera (x right, y down, z forward) into the vehicle frame (x forward, y left,
-  // z up). Absent: the calibration's body_from_left.
+  // z up). Absent: the calibration's body_from_left, or the head's chain.
   std::optional<hal::RigidTransform> vehicle_from_camera;
+  // The cameras on a pan/tilt unit: vehicle_from_camera follows the joint angles (timesync::HeadPoseHistory,
+  // timesync::vehicle_from_camera), so the fixed one above is absent. Absent: fixed cameras.
+  std::optional<hal::PanTiltChain> head;
   TimeConfig time;
   vo::OdometryParams vo;
   FilterConfig filter;
@@ -127,5 +131,9 @@ hal::Result<RigConfig> load_rig(const std::filesystem::path& file);
 // The same for text in memory: `file_name` names it in messages, relative paths resolve against base_dir.
 hal::Result<RigConfig> parse_rig(std::string_view text, std::string file_name,
                                  std::filesystem::path base_dir);
+
+// kConfig for a rig whose cameras sit on a pan/tilt head (`head:`), which `program` cannot follow yet:
+// it would take the moving cameras for fixed ones.
+hal::Status require_fixed_cameras(const RigConfig& rig, std::string_view program);
 
 }  // namespace ravon::rig
