@@ -39,6 +39,27 @@ TEST(CameraPrior, TurningLeftMovesAPointAheadToTheRight) {
   EXPECT_NEAR(p.observation.v, 239.5, 1e-9);
 }
 
+TEST(CameraPrior, AHeadPanningLeftOnAStandingVehicleMovesAPointAheadToTheRightByItsLever) {
+  // The camera 0.5 m ahead of the pan axis (the vehicle's z through its origin), 1.5 m up; a point 10 m
+  // straight ahead of it. Panning by kPan leaves the point at (10.5 sin, 0, 10.5 cos - 0.5) in the camera.
+  constexpr double kPan = 0.2;
+  const Eigen::Isometry3d before = test_vehicle_from_camera();
+  const Eigen::Isometry3d now = Eigen::AngleAxisd(kPan, Eigen::Vector3d::UnitZ()) * before;
+  const MotionPrior prior = camera_prior(OdometryDelta{}, before, now);
+  const FlowPrediction p =
+      predict_flow(test_geometry(), prior.camera_delta, prior.covariance, Eigen::Vector3d(0, 0, 10), 0);
+  ASSERT_TRUE(p.valid);
+  EXPECT_NEAR(p.observation.u_left, 319.5 + 500 * 10.5 * std::sin(kPan) / (10.5 * std::cos(kPan) - 0.5),
+              1e-9);
+  EXPECT_NEAR(p.observation.v, 239.5, 1e-9);
+  // With one fixed extrinsic, the standing vehicle predicts no motion at all.
+  const MotionPrior fixed = camera_prior(OdometryDelta{}, before);
+  EXPECT_NEAR(
+      predict_flow(test_geometry(), fixed.camera_delta, fixed.covariance, Eigen::Vector3d(0, 0, 10), 0)
+          .observation.u_left,
+      319.5, 1e-9);
+}
+
 TEST(CameraPrior, TheWheelsErrorDirectionsAreTheForwardDistanceAndTheYaw) {
   Eigen::Isometry3d camera_at_vehicle_origin = test_vehicle_from_camera();
   camera_at_vehicle_origin.translation().setZero();

@@ -7,6 +7,7 @@ ravon_add_test(vo_tests
     feature_detector_test.cpp
     frame_loss_test.cpp
     lucas_kanade_test.cpp
+    moving_head_test.cpp
     pose_refiner_test.cpp
     preemptive_ransac_test.cpp
     rectifier_test.cpp

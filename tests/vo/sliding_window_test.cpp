@@ -60,7 +60,7 @@ class SlidingWindowTest : public ::testing::Test {
   // Feeds frame `frame` to the window starting from `start`, its landmarks seen from `keyframe`.
   WindowReport feed(SlidingWindow& window, int frame, int keyframe, const Eigen::Isometry3d& start,
                     const MotionPrior* prior, WindowSolution* solution = nullptr) {
-    window.begin_frame(start, prior);
+    window.begin_frame(start, prior, vehicle_from_camera_);
     for (std::size_t i = 0; i < points_.size(); ++i) {
       const auto then = observe(keyframe, i, 0.0), now = observe(frame, i, 0.3);
       if (then && now) window.observe(static_cast<std::uint32_t>(i), *then, *now);
@@ -81,8 +81,8 @@ class SlidingWindowTest : public ::testing::Test {
 };
 
 TEST_F(SlidingWindowTest, RefinesAPerturbedPoseAndHoldsTheOldestFixed) {
-  SlidingWindow window(WindowParams{}, geometry_, vehicle_from_camera_);
-  window.reset(truth(0), Matrix6d::Zero());
+  SlidingWindow window(WindowParams{}, geometry_);
+  window.reset(truth(0), Matrix6d::Zero(), vehicle_from_camera_);
   // As far off as a front end's estimate may be: a pixel or two.
   Vector6d off;
   off << 0.03, -0.02, 0.05, 0.002, -0.002, 0.001;
@@ -106,8 +106,8 @@ TEST_F(SlidingWindowTest, RefinesAPerturbedPoseAndHoldsTheOldestFixed) {
 TEST_F(SlidingWindowTest, KeyframesLeaveMidRunAndTheLandmarksMoveToTheNextAnchor) {
   WindowParams params;
   params.keyframes = 3;
-  SlidingWindow window(params, geometry_, vehicle_from_camera_);
-  window.reset(truth(0), Matrix6d::Zero());
+  SlidingWindow window(params, geometry_);
+  window.reset(truth(0), Matrix6d::Zero(), vehicle_from_camera_);
   Vector6d off;
   off << 0.05, 0.02, -0.05, 0.002, 0.001, -0.002;
   double first_sigma = 0, sigma = 0;
@@ -130,8 +130,8 @@ TEST_F(SlidingWindowTest, KeyframesLeaveMidRunAndTheLandmarksMoveToTheNextAnchor
 }
 
 TEST_F(SlidingWindowTest, AFrameThatIsNotAKeyframeLeavesAndItsOdometryIsCarriedIntoTheNext) {
-  SlidingWindow window(WindowParams{}, geometry_, vehicle_from_camera_);
-  window.reset(truth(0), Matrix6d::Zero());
+  SlidingWindow window(WindowParams{}, geometry_);
+  window.reset(truth(0), Matrix6d::Zero(), vehicle_from_camera_);
   const MotionPrior prior = wheels();
   feed(window, 1, 0, truth(1), &prior);
   window.end_frame(false);
@@ -141,7 +141,7 @@ TEST_F(SlidingWindowTest, AFrameThatIsNotAKeyframeLeavesAndItsOdometryIsCarriedI
   off << 0.3, 0, 0.3, 0, 0.02, 0;
   WindowSolution s;
   // No vision at all: the pose is the wheels' alone.
-  window.begin_frame(plus(truth(2), off), &prior);
+  window.begin_frame(plus(truth(2), off), &prior, vehicle_from_camera_);
   WindowReport report;
   s = window.solve(0, report);
   EXPECT_TRUE(report.active);
@@ -151,8 +151,8 @@ TEST_F(SlidingWindowTest, AFrameThatIsNotAKeyframeLeavesAndItsOdometryIsCarriedI
 }
 
 TEST_F(SlidingWindowTest, AFrameWithoutOdometryHasNoWheelFactorAndAnOldSampleIsDownWeighted) {
-  SlidingWindow window(WindowParams{}, geometry_, vehicle_from_camera_);
-  window.reset(truth(0), Matrix6d::Zero());
+  SlidingWindow window(WindowParams{}, geometry_);
+  window.reset(truth(0), Matrix6d::Zero(), vehicle_from_camera_);
   WindowReport report = feed(window, 1, 0, truth(1), nullptr);
   EXPECT_FALSE(report.wheel_factor);
   EXPECT_EQ(report.wheel_factors, 0);
@@ -170,7 +170,7 @@ TEST_F(SlidingWindowTest, AFrameWithoutOdometryHasNoWheelFactorAndAnOldSampleIsD
   window.end_frame(true);
   Vector6d off;
   off << 0.2, 0, 0, 0, 0, 0;
-  window.begin_frame(plus(truth(4), off), nullptr);
+  window.begin_frame(plus(truth(4), off), nullptr, vehicle_from_camera_);
   const WindowSolution s = window.solve(0, report);
   EXPECT_FALSE(report.active);
   EXPECT_TRUE(s.current.isApprox(plus(truth(4), off), 1e-12));
@@ -180,12 +180,12 @@ TEST_F(SlidingWindowTest, TheWheelsPullAPoseThatVisionLeavesLooseAlongTheirDirec
   // Only far landmarks: vision fixes rotation well and forward translation poorly; the wheels help.
   for (auto& p : points_) p.z() = 150;
   WindowParams params;
-  SlidingWindow with(params, geometry_, vehicle_from_camera_);
+  SlidingWindow with(params, geometry_);
   params.wheel_factor = false;
-  SlidingWindow without(params, geometry_, vehicle_from_camera_);
+  SlidingWindow without(params, geometry_);
   const MotionPrior prior = wheels();
   WindowSolution s_with, s_without;
-  for (SlidingWindow* w : {&with, &without}) w->reset(truth(0), Matrix6d::Zero());
+  for (SlidingWindow* w : {&with, &without}) w->reset(truth(0), Matrix6d::Zero(), vehicle_from_camera_);
   rng_.seed(3);
   feed(with, 1, 0, truth(1), &prior, &s_with);
   rng_.seed(3);

@@ -143,7 +143,7 @@ TEST_F(WindowFactorTest, WheelOdometryIsZeroForTheMeasuredMotionAndItsJacobiansM
   Matrix6d covariance = Matrix6d::Identity() * 1e-4;
   covariance(0, 0) = 4e-4;
   WheelOdometryFactor factor;
-  factor.set(vehicle_from_camera, vehicle_delta, covariance, 1.0);
+  factor.set(vehicle_from_camera, vehicle_from_camera, vehicle_delta, covariance, 1.0);
   // camera_j = camera_i * (V^-1 delta V): the camera poses that the vehicle delta gives.
   const Eigen::Isometry3d later =
       anchor_ * (vehicle_from_camera.inverse() * vehicle_delta * vehicle_from_camera);
@@ -162,9 +162,35 @@ TEST_F(WindowFactorTest, WheelOdometryIsZeroForTheMeasuredMotionAndItsJacobiansM
   ASSERT_TRUE(factor.Evaluate(parameters.data(), residuals, nullptr));
   EXPECT_NEAR(residuals[0], 1.0, 1e-6);
   // Half the weight: the whitened residual shrinks by sqrt(2).
-  factor.set(vehicle_from_camera, vehicle_delta, covariance, 0.5);
+  factor.set(vehicle_from_camera, vehicle_from_camera, vehicle_delta, covariance, 0.5);
   ASSERT_TRUE(factor.Evaluate(parameters.data(), residuals, nullptr));
   EXPECT_NEAR(residuals[0], std::sqrt(0.5), 1e-6);
+}
+
+TEST_F(WindowFactorTest, WheelOdometryTakesEachFramesExtrinsicsOfAMovingHead) {
+  // The head pans 20 degrees left about the vehicle's z between the frames while the vehicle drives 1 m.
+  Eigen::Isometry3d earlier = Eigen::Isometry3d::Identity();
+  earlier.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  earlier.translation() = Eigen::Vector3d(0.8, 0.1, 1.6);
+  Eigen::Isometry3d pan = Eigen::Isometry3d::Identity();
+  pan.linear() = Eigen::AngleAxisd(20 / test::kDegPerRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Isometry3d later = pan * earlier;
+  const Eigen::Isometry3d vehicle_delta(Eigen::Translation3d(1.0, 0, 0));
+  const Matrix6d covariance = Matrix6d::Identity() * 1e-4;
+  // The camera poses that the vehicle delta and the two heads give: camera_j = camera_i * (Vi^-1 delta Vj).
+  const Eigen::Isometry3d camera_later = anchor_ * (earlier.inverse() * vehicle_delta * later);
+  const std::vector<std::vector<double>> truth = {as_block(anchor_), as_block(camera_later)};
+  const std::vector<const double*> parameters = {truth[0].data(), truth[1].data()};
+  double residuals[6];
+  WheelOdometryFactor factor;
+  factor.set(earlier, later, vehicle_delta, covariance, 1.0);
+  ASSERT_TRUE(factor.Evaluate(parameters.data(), residuals, nullptr));
+  for (double r : residuals) EXPECT_NEAR(r, 0.0, 1e-9);
+  expect_jacobians_match<6>(factor, {as_block(anchor_), as_block(frame_)});
+  // The same camera poses read through one fixed extrinsic: the head's turn looks like the vehicle's yaw.
+  factor.set(earlier, earlier, vehicle_delta, covariance, 1.0);
+  ASSERT_TRUE(factor.Evaluate(parameters.data(), residuals, nullptr));
+  EXPECT_NEAR(std::abs(residuals[5]) * 1e-2, 20 / test::kDegPerRad, 1e-3);
 }
 
 TEST(PoseManifoldTest, PlusThenMinusGivesTheStepBack) {

@@ -9,9 +9,10 @@
 namespace ravon::vo {
 namespace {
 
-Eigen::Isometry3d to_camera(const Eigen::Isometry3d& vehicle_delta,
-                            const Eigen::Isometry3d& vehicle_from_camera) {
-  return vehicle_from_camera.inverse() * vehicle_delta.inverse() * vehicle_from_camera;
+// Points in the camera at t-1 into the vehicle at t-1, on into the vehicle at t, then into the camera at t.
+Eigen::Isometry3d to_camera(const Eigen::Isometry3d& vehicle_delta, const Eigen::Isometry3d& before,
+                            const Eigen::Isometry3d& now) {
+  return now.inverse() * vehicle_delta.inverse() * before;
 }
 
 }  // namespace
@@ -25,9 +26,17 @@ Eigen::Isometry3d vehicle_motion(const OdometryDelta& delta) {
 
 MotionPrior camera_prior(const OdometryDelta& delta, const Eigen::Isometry3d& vehicle_from_camera,
                          const OdometryUncertainty& uncertainty) {
+  return camera_prior(delta, vehicle_from_camera, vehicle_from_camera, uncertainty);
+}
+
+MotionPrior camera_prior(const OdometryDelta& delta, const Eigen::Isometry3d& vehicle_from_camera_before,
+                         const Eigen::Isometry3d& vehicle_from_camera_now,
+                         const OdometryUncertainty& uncertainty) {
+  const Eigen::Isometry3d& before = vehicle_from_camera_before;
+  const Eigen::Isometry3d& now = vehicle_from_camera_now;
   const Eigen::Isometry3d vehicle_delta = vehicle_motion(delta);
   MotionPrior prior;
-  prior.camera_delta = to_camera(vehicle_delta, vehicle_from_camera);
+  prior.camera_delta = to_camera(vehicle_delta, before, now);
   prior.age_s = delta.age_s;
 
   // Covariance of a right perturbation of the vehicle delta, order (x, y, z, roll, pitch, yaw).
@@ -66,8 +75,8 @@ MotionPrior camera_prior(const OdometryDelta& delta, const Eigen::Isometry3d& ve
   for (int i = 0; i < 6; ++i) {
     Vector6d e = Vector6d::Zero();
     e(i) = kStep;
-    const Vector6d plus = log_small(to_camera(vehicle_delta * exp_small(e), vehicle_from_camera) * inverse);
-    const Vector6d minus = log_small(to_camera(vehicle_delta * exp_small(-e), vehicle_from_camera) * inverse);
+    const Vector6d plus = log_small(to_camera(vehicle_delta * exp_small(e), before, now) * inverse);
+    const Vector6d minus = log_small(to_camera(vehicle_delta * exp_small(-e), before, now) * inverse);
     jacobian.col(i) = (plus - minus) / (2 * kStep);
   }
   prior.covariance = jacobian * vehicle * jacobian.transpose();

@@ -34,23 +34,23 @@ Eigen::Vector3d translation_of(const WindowPose& pose) {
 
 }  // namespace
 
-SlidingWindow::SlidingWindow(const WindowParams& params, const StereoGeometry& geometry,
-                             const Eigen::Isometry3d& vehicle_from_camera)
+SlidingWindow::SlidingWindow(const WindowParams& params, const StereoGeometry& geometry)
     : params_(params),
       geometry_(geometry),
-      vehicle_from_camera_(vehicle_from_camera),
       huber_(params.huber_px / params.pixel_sigma_px),
       frames_(static_cast<std::size_t>(std::max(1, params.keyframes) + 1)) {
   for (Frame& f : frames_) f.observations.reserve(1024);
   landmarks_.reserve(4096);
 }
 
-void SlidingWindow::reset(const Eigen::Isometry3d& pose, const Matrix6d& covariance) {
+void SlidingWindow::reset(const Eigen::Isometry3d& pose, const Matrix6d& covariance,
+                          const Eigen::Isometry3d& vehicle_from_camera) {
   landmarks_.clear();
   count_ = 1;
   Frame& f = frames_[0];
   f.id = next_frame_id_++;
   f.pose = to_window_pose(pose);
+  f.vehicle_from_camera = vehicle_from_camera;
   f.covariance = covariance;
   f.wheels = {};
   f.observations.clear();
@@ -75,10 +75,12 @@ SlidingWindow::Wheels SlidingWindow::wheels_of(const MotionPrior& prior) const {
   return w;
 }
 
-void SlidingWindow::begin_frame(const Eigen::Isometry3d& pose, const MotionPrior* wheels) {
+void SlidingWindow::begin_frame(const Eigen::Isometry3d& pose, const MotionPrior* wheels,
+                                const Eigen::Isometry3d& vehicle_from_camera) {
   Frame& f = frames_[static_cast<std::size_t>(count_++)];
   f.id = next_frame_id_++;
   f.pose = to_window_pose(pose);
+  f.vehicle_from_camera = vehicle_from_camera;
   f.observations.clear();
   f.wheels = {};
   f.covariance = frames_[static_cast<std::size_t>(count_ - 2)].covariance;
@@ -177,7 +179,8 @@ void SlidingWindow::add_wheel_factors(ceres::Problem& problem, WindowReport& rep
     Frame& f = frames_[static_cast<std::size_t>(k)];
     if (!f.wheels.present) continue;
     WheelOdometryFactor& factor = wheel_[static_cast<std::size_t>(k)];
-    factor.set(vehicle_from_camera_, f.wheels.delta, f.wheels.covariance, f.wheels.weight);
+    factor.set(frames_[static_cast<std::size_t>(k - 1)].vehicle_from_camera, f.vehicle_from_camera,
+               f.wheels.delta, f.wheels.covariance, f.wheels.weight);
     Block b;
     problem.AddResidualBlock(&factor, nullptr, frames_[static_cast<std::size_t>(k - 1)].pose.data(),
                              f.pose.data());

@@ -52,9 +52,10 @@ StereoOdometry::StereoOdometry(const Rectifier& rectifier, const hal::StereoCali
       ransac_(params.ransac, rectifier.geometry()),
       refiner_(params.refine, rectifier.geometry()),
       offset_(params.refine.offset_window_frames, params.refine.offset_prior_sigma_px) {
-  vehicle_from_camera_ = to_isometry(calibration.body_from_left) * rectifier.left_raw_from_rectified();
+  fixed_extrinsics_ = to_isometry(calibration.body_from_left) * rectifier.left_raw_from_rectified();
+  frame_extrinsics_ = world_extrinsics_ = pose_extrinsics_ = key_extrinsics_ = fixed_extrinsics_;
   if (params.estimator == Estimator::kWindow) {
-    window_ = std::make_unique<SlidingWindow>(params.window, rectifier.geometry(), vehicle_from_camera_);
+    window_ = std::make_unique<SlidingWindow>(params.window, rectifier.geometry());
   }
   const std::size_t capacity =
       static_cast<std::size_t>(detector_.bucket_count() * params.detector.features_per_bucket) * 2;
@@ -77,7 +78,8 @@ StereoOdometry::StereoOdometry(StereoOdometry&&) noexcept = default;
 StereoOdometry& StereoOdometry::operator=(StereoOdometry&&) noexcept = default;
 StereoOdometry::~StereoOdometry() = default;
 
-StepResult StereoOdometry::step(const hal::StereoFrame& frame, const MotionPrior* prior) {
+StepResult StereoOdometry::step(const hal::StereoFrame& frame, const MotionPrior* prior,
+                                const Eigen::Isometry3d* head) {
   auto view = [](const hal::Image& image) {
     if (image.empty() || image.format() != hal::PixelFormat::kMono8) return cv::Mat();
     return cv::Mat(image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data()),
@@ -89,7 +91,7 @@ StepResult StereoOdometry::step(const hal::StereoFrame& frame, const MotionPrior
     report_.sequence = frame.sequence;
     return fail(FailureReason::kUnsupportedFormat, Clock::now());
   }
-  return step(view(frame.left.image), view(frame.right.image), frame.sequence, prior);
+  return step(view(frame.left.image), view(frame.right.image), frame.sequence, prior, head);
 }
 
 cv::Mat StereoOdometry::sparse_rows(const cv::Mat& image) {
@@ -112,13 +114,22 @@ StepResult StereoOdometry::fail(FailureReason reason, Clock::time_point start) {
   StepResult result;
   result.failure = reason;
   result.camera_pose = camera_pose_;
-  result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
+  result.vehicle_pose = vehicle_pose();
   return result;
 }
 
+Eigen::Isometry3d StereoOdometry::vehicle_pose() const {
+  return world_extrinsics_ * camera_pose_ * pose_extrinsics_.inverse();
+}
+
 StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_raw, std::uint64_t sequence,
-                                const MotionPrior* prior) {
+                                const MotionPrior* prior, const Eigen::Isometry3d* head) {
   const auto start = Clock::now();
+  frame_extrinsics_ = head != nullptr ? rectified_extrinsics(*head) : fixed_extrinsics_;
+  if (!has_world_) {
+    world_extrinsics_ = pose_extrinsics_ = frame_extrinsics_;
+    has_world_ = true;
+  }
   auto mark = start;
   report_.sequence = sequence;
   report_.times = {};
@@ -261,8 +272,9 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
     report_.times.total_ms = ms_since(mark) + std::chrono::duration<double, std::milli>(mark - start).count();
     StepResult result;
     result.ok = true;
+    pose_extrinsics_ = frame_extrinsics_;
     result.camera_pose = camera_pose_;
-    result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
+    result.vehicle_pose = vehicle_pose();
     result.camera_delta = delta;
     add_covariance(result);
     last_delta_ = delta;
@@ -274,7 +286,7 @@ StepResult StereoOdometry::step(const cv::Mat& left_raw, const cv::Mat& right_ra
 }
 
 void StereoOdometry::restart_window() {
-  if (window_) window_->reset(key_pose_, covariance_);
+  if (window_) window_->reset(key_pose_, covariance_, key_extrinsics_);
 }
 
 void StereoOdometry::refine_in_window(Eigen::Isometry3d& key_to_current, const MotionPrior* prior) {
@@ -283,7 +295,7 @@ void StereoOdometry::refine_in_window(Eigen::Isometry3d& key_to_current, const M
   // 1-3, 0.39/0.79/1.40 % drift against 0.42/0.73/1.86 %).
   if (report_.filter_overruled) ransac_.classify(correspondences_, key_to_current, offset_.value(), inliers_);
   const bool wheels = prior != nullptr && !report_.prior_distrusted;
-  window_->begin_frame(key_pose_ * key_to_current.inverse(), wheels ? prior : nullptr);
+  window_->begin_frame(key_pose_ * key_to_current.inverse(), wheels ? prior : nullptr, frame_extrinsics_);
   for (std::size_t k = 0; k < correspondences_.size(); ++k) {
     if (!inliers_[k]) continue;
     const Correspondence& c = correspondences_[k];
@@ -298,12 +310,13 @@ void StereoOdometry::refine_in_window(Eigen::Isometry3d& key_to_current, const M
 void StereoOdometry::add_covariance(StepResult& result) const {
   if (!window_) return;
   result.camera_covariance = covariance_;
-  // vehicle_pose = V * camera_pose * V^-1: the same perturbation seen through the extrinsics.
-  const Eigen::Matrix3d& r = vehicle_from_camera_.linear();
-  const Eigen::Vector3d moved = result.vehicle_pose.linear() * vehicle_from_camera_.translation();
+  // vehicle_pose = W * camera_pose * P^-1 (W: the first frame's extrinsics, P: this pose's): a perturbation
+  // (dt, dphi) of camera_pose moves it by (R_W dt - R_W [R_c t]x dphi, R_W dphi), t the translation of P^-1.
+  const Eigen::Matrix3d& r = world_extrinsics_.linear();
+  const Eigen::Vector3d lever = camera_pose_.linear() * pose_extrinsics_.inverse().translation();
   Matrix6d j = Matrix6d::Zero();
   j.topLeftCorner<3, 3>() = r;
-  j.topRightCorner<3, 3>() = skew(moved) * r;
+  j.topRightCorner<3, 3>() = -r * skew(lever);
   j.bottomRightCorner<3, 3>() = r;
   result.vehicle_covariance = j * covariance_ * j.transpose();
 }
@@ -317,8 +330,9 @@ StepResult StereoOdometry::finish(const Eigen::Isometry3d& key_to_current, Clock
   has_velocity_ = true;
   key_to_previous_ = key_to_current;
   camera_pose_ = pose;
+  pose_extrinsics_ = frame_extrinsics_;
   result.camera_pose = camera_pose_;
-  result.vehicle_pose = vehicle_from_camera_ * camera_pose_ * vehicle_from_camera_.inverse();
+  result.vehicle_pose = vehicle_pose();
   add_covariance(result);
   report_.times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return result;
@@ -502,6 +516,7 @@ void StereoOdometry::start_keyframe(std::size_t kept) {
   }
   key_pyramid_.swap(left_pyramid_);
   key_mean_ = sparse_mean(left_, nullptr);
+  key_extrinsics_ = frame_extrinsics_;
   has_keyframe_ = true;
 }
 

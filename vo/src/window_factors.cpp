@@ -125,10 +125,12 @@ Eigen::Vector3d anchored_landmark(const WindowCamera& camera, const StereoObserv
           (seen.u_left - seen.u_right + camera.disparity_bias) / camera.focal_baseline};
 }
 
-void WheelOdometryFactor::set(const Eigen::Isometry3d& vehicle_from_camera,
+void WheelOdometryFactor::set(const Eigen::Isometry3d& earlier_vehicle_from_camera,
+                              const Eigen::Isometry3d& later_vehicle_from_camera,
                               const Eigen::Isometry3d& vehicle_delta, const Matrix6d& covariance,
                               double weight) {
-  vehicle_from_camera_ = vehicle_from_camera;
+  earlier_vehicle_from_camera_ = earlier_vehicle_from_camera;
+  later_vehicle_from_camera_ = later_vehicle_from_camera;
   measured_inverse_ = vehicle_delta.inverse();
   const Matrix6d information = weight * covariance.inverse();
   sqrt_information_ = information.llt().matrixU();
@@ -144,10 +146,12 @@ void WheelOdometryFactor::residual(const T* earlier_step, const T* later_step, c
   // The later camera in the earlier camera's frame, then the same motion of the vehicle.
   const Matrix3 r_camera = r_i.transpose() * r_j;
   const Vector3 t_camera = r_i.transpose() * (t_j - t_i);
-  const Matrix3 r_v = vehicle_from_camera_.linear().cast<T>();
-  const Vector3 t_v = vehicle_from_camera_.translation().cast<T>();
-  const Matrix3 r_vehicle = r_v * r_camera * r_v.transpose();
-  const Vector3 t_vehicle = r_v * t_camera + t_v - r_vehicle * t_v;
+  const Matrix3 r_vi = earlier_vehicle_from_camera_.linear().cast<T>();
+  const Vector3 t_vi = earlier_vehicle_from_camera_.translation().cast<T>();
+  const Matrix3 r_vj = later_vehicle_from_camera_.linear().cast<T>();
+  const Vector3 t_vj = later_vehicle_from_camera_.translation().cast<T>();
+  const Matrix3 r_vehicle = r_vi * r_camera * r_vj.transpose();
+  const Vector3 t_vehicle = r_vi * t_camera + t_vi - r_vehicle * t_vj;
   // The error as a right perturbation of the measurement.
   const Matrix3 r_error = measured_inverse_.linear().cast<T>() * r_vehicle;
   const Vector3 t_error =

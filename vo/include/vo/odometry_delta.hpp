@@ -36,5 +36,9 @@ Eigen::Isometry3d vehicle_motion(const OdometryDelta& delta);
 // frame at t. Its covariance is of a left perturbation (translation, rotation) of camera_delta.
 MotionPrior camera_prior(const OdometryDelta& delta, const Eigen::Isometry3d& vehicle_from_camera,
                          const OdometryUncertainty& uncertainty = {});
+// The same for a camera that moves on the vehicle (a pan/tilt head): its extrinsics at t-1 and at t.
+MotionPrior camera_prior(const OdometryDelta& delta, const Eigen::Isometry3d& vehicle_from_camera_before,
+                         const Eigen::Isometry3d& vehicle_from_camera_now,
+                         const OdometryUncertainty& uncertainty = {});
 
 }  // namespace ravon::vo

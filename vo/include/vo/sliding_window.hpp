@@ -45,14 +45,16 @@ struct WindowSolution {
 
 class SlidingWindow {
  public:
-  SlidingWindow(const WindowParams& params, const StereoGeometry& geometry,
-                const Eigen::Isometry3d& vehicle_from_camera);
+  SlidingWindow(const WindowParams& params, const StereoGeometry& geometry);
 
   // Starts over with one keyframe at `pose` (the front end's reference keyframe), of absolute `covariance`.
-  void reset(const Eigen::Isometry3d& pose, const Matrix6d& covariance);
+  // `vehicle_from_camera`: the camera's extrinsics at each frame (they change on a moving head).
+  void reset(const Eigen::Isometry3d& pose, const Matrix6d& covariance,
+             const Eigen::Isometry3d& vehicle_from_camera);
   // Opens the current frame at the front end's `pose`. `wheels`: the odometry since the previous frame,
   // null where there is none or the gate distrusts it (the factor is then absent).
-  void begin_frame(const Eigen::Isometry3d& pose, const MotionPrior* wheels);
+  void begin_frame(const Eigen::Isometry3d& pose, const MotionPrior* wheels,
+                   const Eigen::Isometry3d& vehicle_from_camera);
   // A gated track of the current frame: `landmark` is the front end's id of the track, `at_keyframe` its
   // observation in the reference keyframe, `now` in the current frame.
   void observe(std::uint32_t landmark, const StereoObservation& at_keyframe, const StereoObservation& now);
@@ -82,6 +84,7 @@ class SlidingWindow {
   struct Frame {
     std::uint64_t id = 0;
     WindowPose pose{};
+    Eigen::Isometry3d vehicle_from_camera = Eigen::Isometry3d::Identity();
     Matrix6d covariance = Matrix6d::Zero();  // absolute, as of the last solve
     Wheels wheels;                           // from the previous window frame
     std::vector<Observation> observations;
@@ -112,7 +115,6 @@ class SlidingWindow {
 
   WindowParams params_;
   StereoGeometry geometry_;
-  Eigen::Isometry3d vehicle_from_camera_;
   PoseManifold manifold_;
   ceres::HuberLoss huber_;
   std::vector<Frame> frames_;  // slots, oldest first; the first count_ are in the window

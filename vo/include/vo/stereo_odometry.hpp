@@ -58,10 +58,12 @@ class StereoOdometry {
   StereoOdometry& operator=(StereoOdometry&&) noexcept;
   ~StereoOdometry();
 
-  // Mono8 frames only; the images are viewed, not copied.
-  StepResult step(const hal::StereoFrame& frame, const MotionPrior* prior = nullptr);
+  // Mono8 frames only; the images are viewed, not copied. `head`: the raw left camera's pose on the vehicle
+  // at this frame's exposure, for cameras on a moving head; null: the calibration's fixed body_from_left.
+  StepResult step(const hal::StereoFrame& frame, const MotionPrior* prior = nullptr,
+                  const Eigen::Isometry3d* head = nullptr);
   StepResult step(const cv::Mat& left, const cv::Mat& right, std::uint64_t sequence,
-                  const MotionPrior* prior = nullptr);
+                  const MotionPrior* prior = nullptr, const Eigen::Isometry3d* head = nullptr);
 
   const FrameReport& report() const { return report_; }
   const StereoGeometry& geometry() const { return rectifier_.geometry(); }
@@ -69,7 +71,12 @@ class StereoOdometry {
   const cv::Mat& rectified_left() const { return left_; }
   const cv::Mat& rectified_right() const { return right_; }
   const Eigen::Isometry3d& camera_pose() const { return camera_pose_; }
-  const Eigen::Isometry3d& vehicle_from_camera() const { return vehicle_from_camera_; }
+  // The rectified left camera in the vehicle frame: fixed, or the last step's on a moving head.
+  const Eigen::Isometry3d& vehicle_from_camera() const { return frame_extrinsics_; }
+  // The rectified left camera's extrinsics for a raw left camera at `head` (what camera_prior takes).
+  Eigen::Isometry3d rectified_extrinsics(const Eigen::Isometry3d& head) const {
+    return head * rectifier_.left_raw_from_rectified();
+  }
   // The filter is not owned and must outlive the odometry; null removes it.
   void set_track_filter(TrackFilter* filter) { filter_ = filter; }
 
@@ -94,6 +101,8 @@ class StereoOdometry {
   // Fuses the step in the window: refines key_pose_ and `key_to_current`.
   void refine_in_window(Eigen::Isometry3d& key_to_current, const MotionPrior* prior);
   void add_covariance(StepResult& result) const;
+  // world_from_vehicle of the frame whose camera pose is camera_pose_.
+  Eigen::Isometry3d vehicle_pose() const;
 
   OdometryParams params_;
   Rectifier rectifier_;
@@ -104,7 +113,14 @@ class StereoOdometry {
   PoseRefiner refiner_;
   DisparityOffsetEstimator offset_;
   TrackFilter* filter_ = nullptr;
-  Eigen::Isometry3d vehicle_from_camera_ = Eigen::Isometry3d::Identity();
+  // The rectified left camera's extrinsics: the calibration's, this frame's, those of the first frame (the
+  // vehicle there is the world), of the frame whose pose camera_pose_ holds, and of the keyframe.
+  Eigen::Isometry3d fixed_extrinsics_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d frame_extrinsics_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d world_extrinsics_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d pose_extrinsics_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d key_extrinsics_ = Eigen::Isometry3d::Identity();
+  bool has_world_ = false;
 
   cv::Mat left_, right_, left_gain_, right_gain_;
   cv::Mat previous_rows_;  // sparse_rows of the previous left image, to tell a repeated frame

@@ -62,8 +62,10 @@ class WheelOdometryFactor final : public ceres::SizedCostFunction<6, 7, 7> {
  public:
   WheelOdometryFactor() = default;
   // `vehicle_delta`: the vehicle at the later frame seen from the vehicle at the earlier one; `covariance`:
-  // of a right perturbation of it in (x, y, z, roll, pitch, yaw); `weight` scales its information.
-  void set(const Eigen::Isometry3d& vehicle_from_camera, const Eigen::Isometry3d& vehicle_delta,
+  // of a right perturbation of it in (x, y, z, roll, pitch, yaw); `weight` scales its information. The
+  // extrinsics are each frame's own (they differ on a moving head).
+  void set(const Eigen::Isometry3d& earlier_vehicle_from_camera,
+           const Eigen::Isometry3d& later_vehicle_from_camera, const Eigen::Isometry3d& vehicle_delta,
            const Matrix6d& covariance, double weight);
   // parameters: the earlier frame's pose, the later frame's.
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
@@ -73,7 +75,8 @@ class WheelOdometryFactor final : public ceres::SizedCostFunction<6, 7, 7> {
   void residual(const T* earlier_step, const T* later_step, const double* earlier, const double* later,
                 T* out) const;
 
-  Eigen::Isometry3d vehicle_from_camera_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d earlier_vehicle_from_camera_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d later_vehicle_from_camera_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d measured_inverse_ = Eigen::Isometry3d::Identity();
   Matrix6d sqrt_information_ = Matrix6d::Identity();
 };
