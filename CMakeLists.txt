@@ -45,6 +45,17 @@ add_subdirectory(tests)
 get_property(threaded_tests GLOBAL PROPERTY RAVON_THREADED_TESTS)
 add_custom_target(ravon_threaded_tests)
 add_dependencies(ravon_threaded_tests ${threaded_tests})
+# The asan preset builds what its tests run: the GoogleTest binaries without a slow, timing or display
+# label, the programs the plain add_test checks call, and the fuzzers.
+get_property(asan_tests GLOBAL PROPERTY RAVON_ASAN_TESTS)
+add_custom_target(ravon_asan_tests)
+add_dependencies(ravon_asan_tests ${asan_tests})
+if(TARGET ravon-clock-eval)
+  add_dependencies(ravon_asan_tests ravon-clock-eval)
+endif()
+if(RAVON_FUZZ)
+  add_dependencies(ravon_asan_tests ravon_fuzzers)
+endif()
 
 # Dependencies point down (DESIGN.md): a layer that links what it must not fails the configure step.
 ravon_check_layer_rules()

@@ -20,6 +20,9 @@ function(ravon_target_defaults target)
   # for a header's and warns on every class that uses a type from it (-Wsubobject-linkage).
   if(CMAKE_UNITY_BUILD)
     target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
+    # One batch per target (none has more sources): the template instantiations its files share (Eigen,
+    # fmt, GoogleTest) compile once. mocks_sim's 17 files took 14 s in CMake's batches of 8, 9 s in one.
+    set_target_properties(${target} PROPERTIES UNITY_BUILD_BATCH_SIZE 24)
   endif()
   if(RAVON_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
@@ -47,11 +50,18 @@ function(ravon_add_library)
   set_property(GLOBAL APPEND PROPERTY RAVON_LIBRARIES ${target})
 endfunction()
 
-# A GoogleTest binary registered with ctest: ravon_add_test(NAME SOURCES ... LINKS ... [LABELS ...] [SERIAL]).
-# The test presets run tests in parallel; SERIAL marks a binary whose tests judge real-time figures
-# (latency, throughput, microsecond scatter) that other tests' load would move: they run alone.
+# A GoogleTest binary registered with ctest:
+#   ravon_add_test(NAME SOURCES ... LINKS ... [LABELS ...] [SERIAL] [CORES n]).
+# The test presets give ctest RAVON_TEST_SLOTS_PER_CORE slots per core (CMakePresets.json: the default
+# preset 2, so jobs 4 on the 2-core CI machine). Most tests wait on real time, sockets or child processes
+# and take one slot; CORES n marks a binary whose tests keep n cores busy (a VO run as fast as it goes),
+# which takes n cores' slots. Under a sanitizer even the waiting tests compute several times as much, so
+# the sanitizer presets give one slot per core (jobs 2). SERIAL marks a binary whose tests judge real-time
+# figures (latency, throughput, microsecond scatter) that other tests' load would move: they run alone.
+# Slow tests start first, so that the longest runs do not end the test run alone.
+set(RAVON_TEST_SLOTS_PER_CORE 2 CACHE STRING "ctest slots per core that the test presets' jobs assume")
 function(ravon_add_test name)
-  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LINKS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "CORES" "SOURCES;LINKS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   ravon_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LINKS} ravon::test_support GTest::gmock GTest::gtest_main)
@@ -61,17 +71,34 @@ function(ravon_add_test name)
   if("threaded" IN_LIST ARG_LABELS AND NOT "slow" IN_LIST ARG_LABELS)
     set_property(GLOBAL APPEND PROPERTY RAVON_THREADED_TESTS ${name})
   endif()
+  # The asan preset builds only the binaries of the tests it runs: its test preset leaves out these labels.
+  set(runs_under_asan TRUE)
+  foreach(label IN ITEMS slow timing display)
+    if(label IN_LIST ARG_LABELS)
+      set(runs_under_asan FALSE)
+    endif()
+  endforeach()
+  if(runs_under_asan)
+    set_property(GLOBAL APPEND PROPERTY RAVON_ASAN_TESTS ${name})
+  endif()
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS
                        PROPERTIES ENVIRONMENT "RAVON_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
   # gtest_discover_tests passes its PROPERTIES through unquoted, so a list of labels would lose all but
-  # the first; the labels (and RUN_SERIAL) go on the discovered tests from a file ctest reads after the
-  # discovered list.
+  # the first; the labels (and the scheduling properties) go on the discovered tests from a file ctest
+  # reads after the discovered list.
   set(properties "")
   if(ARG_LABELS)
     string(APPEND properties " LABELS \"${ARG_LABELS}\"")
   endif()
   if(ARG_SERIAL)
     string(APPEND properties " RUN_SERIAL TRUE")
+  endif()
+  if(ARG_CORES)
+    math(EXPR slots "${ARG_CORES} * ${RAVON_TEST_SLOTS_PER_CORE}")
+    string(APPEND properties " PROCESSORS ${slots}")
+  endif()
+  if("slow" IN_LIST ARG_LABELS)
+    string(APPEND properties " COST 1000")
   endif()
   if(properties)
     set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)

@@ -1,4 +1,4 @@
-ravon_add_test(apps_tests SOURCES ravon_sim_test.cpp LINKS ravon::mocks)
+ravon_add_test(apps_tests SOURCES ravon_sim_test.cpp LINKS ravon::mocks CORES 1)
 add_dependencies(apps_tests ravon-sim)
 target_compile_definitions(apps_tests PRIVATE RAVON_SIM_BINARY="$<TARGET_FILE:ravon-sim>")
 
@@ -8,7 +8,7 @@ ravon_add_test(ravon_vo_pipeline_tests SOURCES ravon_vo_pipeline_test.cpp ravon_
   ravon_vo_unreadable_image_test.cpp thinned_path_test.cpp LINKS ravon_vo_app LABELS threaded)
 # What goes out on /vo/odom and /vo/status, from pose records (no DDS).
 ravon_add_test(ravon_vo_publication_tests SOURCES vo_publication_test.cpp LINKS ravon_vo_app)
-ravon_add_test(ravon_vo_signal_tests SOURCES ravon_vo_signal_test.cpp LINKS ravon::hal LABELS threaded)
+ravon_add_test(ravon_vo_signal_tests SOURCES ravon_vo_signal_test.cpp LINKS ravon::hal LABELS threaded CORES 1)
 add_dependencies(ravon_vo_signal_tests ravon-vo)
 target_compile_definitions(ravon_vo_signal_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
 
@@ -24,7 +24,7 @@ target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGE
 
 # A ravon-record recording replayed by ravon-vo --asl against the live run (issue 21, defect 4).
 ravon_add_test(ravon_vo_recording_replay_tests SOURCES ravon_vo_recording_replay_test.cpp
-  LINKS ravon::rig ravon::mocks_recording ravon::test_support LABELS slow)
+  LINKS ravon::rig ravon::mocks_recording ravon::test_support LABELS slow CORES 1)
 add_dependencies(ravon_vo_recording_replay_tests ravon-vo ravon-record)
 target_compile_definitions(ravon_vo_recording_replay_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_RECORD_BINARY="$<TARGET_FILE:ravon-record>")
@@ -46,13 +46,13 @@ ravon_add_test(live_view_parts_tests SOURCES live_view_parts_test.cpp LINKS ravo
 ravon_add_test(map_mailbox_tests SOURCES map_mailbox_test.cpp LINKS ravon_vo_app LABELS threaded)
 find_package(X11 REQUIRED)
 ravon_add_test(ravon_vo_live_view_tests SOURCES ravon_vo_live_view_test.cpp
-  LINKS ravon::test_support X11::X11 opencv_imgcodecs LABELS display)
+  LINKS ravon::test_support X11::X11 opencv_imgcodecs LABELS display CORES 1)
 add_dependencies(ravon_vo_live_view_tests ravon-vo)
 target_compile_definitions(ravon_vo_live_view_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
 
 # ravon-vo --map end to end: map.csv, the top view, and the grid on /local_map over DDS on loopback.
 ravon_add_test(ravon_vo_map_tests SOURCES ravon_vo_map_test.cpp LINKS ravon::dds ravon::test_support opencv_imgcodecs
-  LABELS threaded)
+  LABELS threaded CORES 1)
 add_dependencies(ravon_vo_map_tests ravon-vo)
 target_compile_definitions(ravon_vo_map_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")

@@ -3,7 +3,7 @@ ravon_add_test(aravis_pairing_tests SOURCES frame_pairer_test.cpp LINKS ravon::a
 ravon_add_test(fake_stereo_library_tests SOURCES frame_library_test.cpp LINKS ravon_fake_stereo_core)
 # The simulated encoder DSP it serves with --dsp-pty, in step with the frames.
 ravon_add_test(fake_stereo_dsp_tests SOURCES dsp_pty_server_test.cpp
-  LINKS ravon_fake_stereo_core ravon::can ravon::mocks_sim LABELS threaded)
+  LINKS ravon_fake_stereo_core ravon::can ravon::mocks_sim LABELS threaded CORES 1)
 
 # Over the real GigE Vision protocol on loopback, against ravon-fake-stereo started as a child process.
 # Each test case uses addresses of its own (127.0.x.1 and 127.0.x.2, added to lo when run as root) so

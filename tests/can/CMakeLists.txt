@@ -20,7 +20,9 @@ else()
   add_test(NAME can_socketcan_vm
            COMMAND bash -c "echo 'SKIPPED: the SocketCAN VM test needs a static binary, which the ${RAVON_SANITIZE} sanitizer cannot link; it runs in the default preset'; exit 77")
 endif()
-set_tests_properties(can_socketcan_vm PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The VM emulates its CPU: a core busy for the whole test (ctest's slots: RavonTargetDefaults.cmake).
+set_tests_properties(can_socketcan_vm PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 300
+                     PROCESSORS ${RAVON_TEST_SLOTS_PER_CORE})
 ravon_add_test(can_end_to_end_tests SOURCES end_to_end_test.cpp LINKS ravon::mocks_can)
 ravon_add_test(can_sim_end_to_end_tests SOURCES sim_end_to_end_test.cpp LINKS ravon::mocks_can ravon::mocks_sim)
 ravon_add_test(can_ravon_odom_tests SOURCES ravon_odom_app_test.cpp LINKS ravon::can ravon::mocks_recording)

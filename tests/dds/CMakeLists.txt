@@ -14,7 +14,7 @@ add_dependencies(dds_two_process_tests ravon-odom-node)
 # ravon-odom-node --source sim in a child process; the same VO with its odometry over DDS and in process.
 ravon_add_test(dds_remote_odometry_vo_tests SOURCES remote_odometry_vo_test.cpp child_process.cpp
                LINKS ravon::odometry_input ravon::mocks_sim ravon::mocks_can ravon::vo ravon::dds_keystore
-               LABELS threaded slow)
+               LABELS threaded slow CORES 1)
 target_compile_definitions(dds_remote_odometry_vo_tests PRIVATE RAVON_ODOM_NODE="$<TARGET_FILE:ravon-odom-node>")
 add_dependencies(dds_remote_odometry_vo_tests ravon-odom-node)
 

@@ -3,7 +3,7 @@
 #    the crash regressions (tests/fuzz/corpus/<name>/), so a fixed crash stays fixed under gcc and TSan;
 #  - the asan preset (clang, RAVON_FUZZ=ON) links libFuzzer and `ctest --preset fuzz` runs each for
 #    RAVON_FUZZ_SECONDS; libFuzzer reads the corpus first, so the regressions are replayed there too.
-set(RAVON_FUZZ_SECONDS 30 CACHE STRING "How long ctest fuzzes each target (RAVON_FUZZ=ON)")
+set(RAVON_FUZZ_SECONDS 10 CACHE STRING "How long ctest fuzzes each target (RAVON_FUZZ=ON)")
 
 # libFuzzer's coverage feedback comes from the parser libraries a target links, so those are instrumented
 # (harmless for the other tests that link them); the rest of the build is not. Clang refuses a

@@ -21,7 +21,7 @@ add_dependencies(ros2_reader_idl ros2_reader_idl_generated_generate)
 target_include_directories(ros2_reader_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(ros2_reader_idl PUBLIC CycloneDDS::ddsc)
 
-ravon_add_test(dds_ros2_reader_tests SOURCES ros2_reader_test.cpp LINKS ros2_reader_idl LABELS threaded slow)
+ravon_add_test(dds_ros2_reader_tests SOURCES ros2_reader_test.cpp LINKS ros2_reader_idl LABELS threaded slow CORES 1)
 add_dependencies(dds_ros2_reader_tests ravon-vo ravon-odom-node)
 target_compile_definitions(dds_ros2_reader_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
   RAVON_ODOM_NODE_BINARY="$<TARGET_FILE:ravon-odom-node>")
