@@ -64,6 +64,9 @@ function(ravon_add_test name)
   cmake_parse_arguments(ARG "SERIAL" "CORES" "SOURCES;LINKS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   ravon_target_defaults(${name})
+  # A test's own code is glue around the libraries it tests, which keep -O2: at -O1 it compiles a fifth
+  # faster (gcc and clang alike), and __OPTIMIZE__ stays defined, so the precompiled header still fits.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O1>)
   target_link_libraries(${name} PRIVATE ${ARG_LINKS} ravon::test_support GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE RAVON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # TSan runs the threaded parts' own tests; the slow end-to-end runs (VO over whole drives) stay in the
@@ -102,8 +105,11 @@ function(ravon_add_test name)
   endif()
   if(properties)
     set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    # A binary the build left out (the asan preset builds only what it runs) has gtest's placeholder
+    # ${name}_NOT_BUILT instead of its tests: it gets the labels too, so that the same filter leaves it out.
     file(WRITE ${label_file}
-         "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES${properties})\nendif()\n")
+         "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES${properties})\n"
+         "else()\n  set_tests_properties(${name}_NOT_BUILT PROPERTIES${properties})\nendif()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
   endif()
 endfunction()
