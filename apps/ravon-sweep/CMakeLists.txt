@@ -1,7 +1,7 @@
 # ravon-sweep: the disturber sweep (issue 9): drift, ATE, failures and wrong-flow precision/recall against
 # disturber coverage, with the odometry filter off and on (and a perfect-classifier control), on the
 # simulated world.
-add_library(ravon_sweep_core STATIC map_score.cpp sim_odometry.cpp sweep_run.cpp sweep_output.cpp sweep_plot.cpp)
+add_library(ravon_sweep_core STATIC map_score.cpp sim_head.cpp sim_odometry.cpp sweep_run.cpp sweep_output.cpp sweep_plot.cpp)
 ravon_target_defaults(ravon_sweep_core)
 target_include_directories(ravon_sweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ravon_sweep_core PUBLIC ravon::vo ravon::vo_local_map ravon::mocks_sim ravon::mocks_can ravon::can ravon::timesync

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -44,6 +45,30 @@ int main(int argc, char** argv) {
   std::vector<std::string> estimators{"two-frame", "window"};
   app.add_option("--estimator", estimators, "VO estimators, each run on the same frames: two-frame, window")
       ->check(CLI::IsMember({"two-frame", "window"}))
+      ->capture_default_str();
+  std::string head_profile = "fixed";
+  app.add_option("--head", head_profile,
+                 "the cameras on the simulated pan/tilt unit: fixed, sinusoid (pan +-amplitude at the "
+                 "frequency), steps (a new seeded target every 3 s at 60 deg/s)")
+      ->check(CLI::IsMember({"fixed", "sinusoid", "steps"}))
+      ->capture_default_str();
+  double head_pan_deg = 30, head_tilt_deg = 0, head_frequency_hz = 0.2;
+  app.add_option("--head-pan-deg", head_pan_deg, "the head's pan amplitude, degrees")->capture_default_str();
+  app.add_option("--head-tilt-deg", head_tilt_deg,
+                 "the head's tilt amplitude, degrees (tilt swings at half the pan's frequency)")
+      ->capture_default_str();
+  app.add_option("--head-frequency-hz", head_frequency_hz, "the sinusoid's pan frequency")
+      ->capture_default_str();
+  std::vector<double> head_lags_ms{0};
+  app.add_option("--head-lag-ms", head_lags_ms,
+                 "timing errors on purpose: the unit stamps its angles this late (each value is one run)")
+      ->capture_default_str();
+  std::vector<std::string> head_lookups{"interpolated"};
+  app.add_option("--head-lookup", head_lookups,
+                 "how each frame's extrinsics come from the unit's samples: interpolated at the exposure's "
+                 "middle, last-before (the unit's last sample before it, as stored: the misuse), or truth (a "
+                 "control: the simulator's true head pose)")
+      ->check(CLI::IsMember({"interpolated", "last-before", "truth"}))
       ->capture_default_str();
   std::string overlays;
   app.add_option("--overlays", overlays,
@@ -83,26 +108,39 @@ int main(int argc, char** argv) {
         spdlog::error("--coverage {}: must lie in 0..100", coverage);
         return 2;
       }
-      for (const std::string& estimator : estimators) {
-        ravon::sweep::RunOptions options{.scenario = *scenario,
-                                         .seed = seed,
-                                         .coverage = coverage / 100,
-                                         .width = width,
-                                         .height = height,
-                                         .overlay_dir = overlays,
-                                         .oracle = oracle,
-                                         .estimator = estimator == "window" ? ravon::vo::Estimator::kWindow
-                                                                            : ravon::vo::Estimator::kTwoFrame,
-                                         .map = map,
-                                         .map_picture_dir = output};
-        spdlog::info("running {} at {}% coverage, {} estimator", name, coverage, estimator);
-        auto cell = ravon::sweep::run_cell(options);
-        if (!cell) {
-          spdlog::error("{} at {}%: {}", name, coverage, cell.error().message);
-          return 1;
-        }
-        cells.push_back(*cell);
-      }
+      for (const std::string& estimator : estimators)
+        for (const double lag_ms : head_lags_ms)
+          for (const std::string& lookup : head_lookups) {
+            ravon::sweep::RunOptions options{.scenario = *scenario,
+                                             .seed = seed,
+                                             .coverage = coverage / 100,
+                                             .width = width,
+                                             .height = height,
+                                             .overlay_dir = overlays,
+                                             .oracle = oracle,
+                                             .estimator = estimator == "window"
+                                                              ? ravon::vo::Estimator::kWindow
+                                                              : ravon::vo::Estimator::kTwoFrame,
+                                             .map = map,
+                                             .map_picture_dir = output};
+            options.head.profile = *ravon::mocks::sim::head_profile_from_name(head_profile);
+            options.head.pan_amplitude_rad = head_pan_deg * ravon::mocks::sim::kRadPerDeg;
+            options.head.tilt_amplitude_rad = head_tilt_deg * ravon::mocks::sim::kRadPerDeg;
+            options.head.pan_frequency_hz = head_frequency_hz;
+            options.head.tilt_frequency_hz = head_frequency_hz / 2;
+            options.head.stamp_lag_ns = std::llround(lag_ms * 1e6);
+            options.head_lookup = lookup == "last-before" ? ravon::sweep::HeadLookup::kLastBefore
+                                  : lookup == "truth"     ? ravon::sweep::HeadLookup::kTruth
+                                                          : ravon::sweep::HeadLookup::kInterpolated;
+            spdlog::info("running {} at {}% coverage, {} estimator, head {}", name, coverage, estimator,
+                         head_profile);
+            auto cell = ravon::sweep::run_cell(options);
+            if (!cell) {
+              spdlog::error("{} at {}%: {}", name, coverage, cell.error().message);
+              return 1;
+            }
+            cells.push_back(*cell);
+          }
     }
   }
   ravon::sweep::print_table(std::cout, cells);

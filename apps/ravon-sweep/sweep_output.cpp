@@ -18,37 +18,54 @@ constexpr const char* kHeader =
     "wrong_flow_recall,wrong_flow_precision,truly_wrong_tracks,rejected_tracks,slip_frames,slip_frames_"
     "flagged,"
     "distrusted_frames,stuck_frames,stuck_frames_flagged,overruled_frames,bridged_frames,median_step_ms,"
-    "estimator";
+    "estimator,head,head_lag_ms,head_lookup,head_missing_frames,ate_deg,rpe1_deg";
 
 std::string row(const CellResult& c, FilterMode mode, const ModeResult& m) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%d,%d,%.1f,%s",
+                "%s,%llu,%.2f,%.3f,%s,%d,%.2f,%.3f,%.3f,%d,%.4f,%.4f,%ld,%ld,%d,%d,%d,%d,%d,%d,%d,%.1f,%s,%s,"
+                "%.1f,%s,%d,%.4f,%.4f",
                 mocks::sim::to_string(c.options.scenario), static_cast<unsigned long long>(c.options.seed),
                 c.options.coverage, c.measured_coverage, to_string(mode), m.frames, m.path_length_m,
                 m.end_drift_percent, m.ate_m, m.failures, m.recall(), m.precision(), m.truly_wrong,
                 m.rejected, m.slip_frames, m.slip_frames_flagged, m.distrusted_frames, m.stuck_frames,
                 m.stuck_frames_flagged, m.overruled_frames, m.bridged_frames, m.median_step_ms,
-                vo::to_string(c.options.estimator));
+                vo::to_string(c.options.estimator), mocks::sim::to_string(c.options.head.profile),
+                static_cast<double>(c.options.head.stamp_lag_ns) * 1e-6, to_string(c.options.head_lookup),
+                m.head_missing_frames, m.ate_deg, m.rpe1_deg);
   return buffer;
+}
+
+// "fixed", or the profile, the stamp lag and the lookup: "sinusoid+5ms/last".
+std::string head_label(const RunOptions& options) {
+  if (options.head.profile == mocks::sim::HeadProfile::kFixed) return "fixed";
+  char label[64];
+  std::snprintf(label, sizeof label, "%s+%.0fms%s", mocks::sim::to_string(options.head.profile),
+                static_cast<double>(options.head.stamp_lag_ns) * 1e-6,
+                options.head_lookup == HeadLookup::kLastBefore ? "/last"
+                : options.head_lookup == HeadLookup::kTruth    ? "/truth"
+                                                               : "");
+  return label;
 }
 
 }  // namespace
 
 void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-8s %5s %5s %-6s %-9s %6s %7s %7s %5s %5s %5s %7s %7s %8s %8s %6s\n",
-                "scenario", "cov%", "meas%", "mode", "estimator", "frames", "drift%", "ATE_m", "fails",
+  std::snprintf(line, sizeof line,
+                "%-8s %5s %5s %-6s %-9s %-14s %6s %7s %7s %6s %5s %5s %5s %7s %7s %8s %8s %6s\n", "scenario",
+                "cov%", "meas%", "mode", "estimator", "head", "frames", "drift%", "ATE_m", "ATEdeg", "fails",
                 "overr", "bridg", "recall", "precis", "slipfr", "flagged", "ms");
   out << line;
   for (const CellResult& c : cells) {
     for (const auto& [mode, m] : modes_of(c)) {
-      std::snprintf(line, sizeof line,
-                    "%-8s %5.0f %5.1f %-6s %-9s %6d %7.2f %7.3f %5d %5d %5d %7.3f %7.3f %8d %8d %6.1f\n",
-                    mocks::sim::to_string(c.options.scenario), 100 * c.options.coverage,
-                    100 * c.measured_coverage, to_string(mode), vo::to_string(c.options.estimator), m->frames,
-                    m->end_drift_percent, m->ate_m, m->failures, m->overruled_frames, m->bridged_frames,
-                    m->recall(), m->precision(), m->slip_frames, m->slip_frames_flagged, m->median_step_ms);
+      std::snprintf(
+          line, sizeof line,
+          "%-8s %5.0f %5.1f %-6s %-9s %-14s %6d %7.2f %7.3f %6.3f %5d %5d %5d %7.3f %7.3f %8d %8d %6.1f\n",
+          mocks::sim::to_string(c.options.scenario), 100 * c.options.coverage, 100 * c.measured_coverage,
+          to_string(mode), vo::to_string(c.options.estimator), head_label(c.options).c_str(), m->frames,
+          m->end_drift_percent, m->ate_m, m->ate_deg, m->failures, m->overruled_frames, m->bridged_frames,
+          m->recall(), m->precision(), m->slip_frames, m->slip_frames_flagged, m->median_step_ms);
       out << line;
     }
   }
@@ -57,6 +74,14 @@ void print_table(std::ostream& out, const std::vector<CellResult>& cells) {
          "was "
          "replaced by the gate's confirmed motion or the odometry; bridg: those where vision found no "
          "pose.\n";
+  if (std::ranges::any_of(cells, [](const CellResult& c) {
+        return c.options.head.profile != mocks::sim::HeadProfile::kFixed;
+      })) {
+    out << "head: the cameras' pan/tilt profile, the unit's stamp lag on purpose, and /last where each "
+           "frame's "
+           "extrinsics came from the unit's last sample before the exposure instead of interpolation at its "
+           "middle.\n";
+  }
   if (std::ranges::any_of(cells, [](const CellResult& c) { return c.oracle.has_value(); })) {
     out << "oracle: a control, not a filter: the filter-on prediction with the gate replaced by the "
            "simulator's disturber mask (every track starting or ending on a disturber dropped, no "

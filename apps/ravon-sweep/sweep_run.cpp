@@ -33,6 +33,7 @@ struct Mode {
   vo::StereoOdometry odometry;
   std::optional<mocks::sim::GroundTruthFrame> key_truth;  // the truth of the VO's current keyframe
   Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d first_extrinsics = Eigen::Isometry3d::Identity();  // the rectified camera at frame 0
   std::vector<Eigen::Isometry3d> vehicle_poses;
   std::vector<double> step_ms;
   ModeResult result;
@@ -100,6 +101,11 @@ void finish(Mode& mode, const std::vector<Eigen::Isometry3d>& truth) {
   mode.result.path_length_m = m.path_length_m;
   mode.result.end_drift_percent = m.end_drift_percent;
   mode.result.ate_m = m.ate_rmse_m;
+  mode.result.rpe1_deg = m.rpe1.rotation_deg;
+  double square_sum = 0;
+  const std::vector<eval::MotionError> errors = eval::pose_errors(mode.vehicle_poses, truth);
+  for (const eval::MotionError& e : errors) square_sum += e.rotation_deg * e.rotation_deg;
+  mode.result.ate_deg = errors.empty() ? 0 : std::sqrt(square_sum / static_cast<double>(errors.size()));
   if (!mode.step_ms.empty()) {
     auto mid = mode.step_ms.begin() + static_cast<std::ptrdiff_t>(mode.step_ms.size() / 2);
     std::nth_element(mode.step_ms.begin(), mid, mode.step_ms.end());
@@ -118,10 +124,13 @@ void update_maps(std::vector<MapRun>& maps, const Mode& on, const mocks::sim::Gr
   wrong_flow.clear();
   for (const vo::TrackReport& track : on.odometry.report().tracks)
     if (track.classification == vo::TrackClass::kWrongFlow) wrong_flow.push_back(track.current);
-  const Eigen::Isometry3d& vfc = on.odometry.vehicle_from_camera();
-  local_map::MapFrame frame{
-      truth.true_ns,        on.odometry.rectified_left(),         on.odometry.rectified_right(),
-      vfc * on.camera_pose, vfc * on.camera_pose * vfc.inverse(), wrong_flow};
+  const Eigen::Isometry3d odom_from_camera = on.first_extrinsics * on.camera_pose;
+  local_map::MapFrame frame{truth.true_ns,
+                            on.odometry.rectified_left(),
+                            on.odometry.rectified_right(),
+                            odom_from_camera,
+                            odom_from_camera * on.odometry.vehicle_from_camera().inverse(),
+                            wrong_flow};
   for (MapRun& run : maps) {
     run.score->observe(truth);
     if (!pose_ok || !run.mapper.due(truth.true_ns)) continue;
@@ -144,10 +153,18 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   config.rig.fy *= scale;
   config.rig.cx = (options.width - 1) / 2.0;
   config.rig.cy = (options.height - 1) / 2.0;
+  config.head = options.head;
   auto world = mocks::sim::SimWorld::create(config);
   if (!world) return tl::unexpected(world.error());
   auto wheels = SimOdometry::create(**world);
   if (!wheels) return tl::unexpected(wheels.error());
+  const bool moving_head = options.head.profile != mocks::sim::HeadProfile::kFixed;
+  std::optional<SimHead> head;
+  if (moving_head) {
+    auto created = SimHead::create(**world);
+    if (!created) return tl::unexpected(created.error());
+    head.emplace(std::move(*created));
+  }
   std::vector<Mode> modes;
   modes.reserve(3);
   for (const FilterMode kind : {FilterMode::kOff, FilterMode::kOn, FilterMode::kOracle}) {
@@ -182,6 +199,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
   std::vector<Eigen::Isometry3d> truth;
   std::optional<Eigen::Isometry3d> first_vehicle;
   Eigen::Isometry3d previous_camera_truth = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d previous_head = Eigen::Isometry3d::Identity();
   double coverage_sum = 0;
   cv::Mat overlay;
   for (std::size_t i = 0;; ++i) {
@@ -195,16 +213,35 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
       first_vehicle = t.world_from_vehicle;
       for (MapRun& run : maps) run.score.emplace(**world, *first_vehicle, local_map::LocalMapParams{});
     }
-    const Eigen::Isometry3d camera_truth = t.world_from_vehicle * on.odometry.vehicle_from_camera();
+    // The raw left camera on the vehicle as the unit's samples give it (a frame without an answer keeps the
+    // previous frame's, and goes vision only), and the rectified extrinsics before and now.
+    const Eigen::Isometry3d previous_extrinsics = on.odometry.vehicle_from_camera();
+    std::optional<Eigen::Isometry3d> head_pose;
+    bool head_missing = false;
+    if (head) {
+      head_pose = options.head_lookup == HeadLookup::kTruth
+                      ? t.vehicle_from_left
+                      : head->vehicle_from_camera(t.true_ns, options.head_lookup);
+      head_missing = !head_pose;
+      if (head_missing) {
+        for (Mode& mode : modes) ++mode.result.head_missing_frames;
+        if (i > 0) head_pose = previous_head;
+      }
+    }
+    const Eigen::Isometry3d extrinsics =
+        head_pose ? on.odometry.rectified_extrinsics(*head_pose) : on.odometry.vehicle_from_camera();
+    if (head_pose) previous_head = *head_pose;
+    const Eigen::Isometry3d camera_truth =
+        t.world_from_vehicle * on.odometry.rectified_extrinsics(t.vehicle_from_left);
     const Eigen::Isometry3d true_delta = camera_truth.inverse() * previous_camera_truth;
     previous_camera_truth = camera_truth;
     truth.push_back(first_vehicle->inverse() * t.world_from_vehicle);
     coverage_sum += t.disturber_share;
 
     std::optional<vo::MotionPrior> prior;
-    if (i > 0) {
+    if (i > 0 && !head_missing) {
       if (auto delta = wheels->delta((*world)->frame_true_ns(i - 1), t.true_ns)) {
-        prior = vo::camera_prior(*delta, on.odometry.vehicle_from_camera());
+        prior = vo::camera_prior(*delta, previous_extrinsics, extrinsics);
       }
     }
     bool on_ok = false;
@@ -214,7 +251,8 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
       if (mode.kind == FilterMode::kOracle) {
         oracle.set_masks(mode.key_truth ? mode.key_truth->object_id : cv::Mat(), t.object_id);
       }
-      const vo::StepResult step = mode.odometry.step(frame->stereo, filtered && prior ? &*prior : nullptr);
+      const vo::StepResult step = mode.odometry.step(frame->stereo, filtered && prior ? &*prior : nullptr,
+                                                     head_pose ? &*head_pose : nullptr);
       const vo::FrameReport& report = mode.odometry.report();
       if (mode.kind == FilterMode::kOn) on_ok = step.ok;
       mode.step_ms.push_back(report.times.total_ms);
@@ -225,8 +263,9 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         if (filtered && prior) delta = prior->camera_delta;
       }
       mode.camera_pose = mode.camera_pose * delta.inverse();
-      const Eigen::Isometry3d& vfc = mode.odometry.vehicle_from_camera();
-      mode.vehicle_poses.push_back(vfc * mode.camera_pose * vfc.inverse());
+      if (i == 0) mode.first_extrinsics = mode.odometry.vehicle_from_camera();
+      mode.vehicle_poses.push_back(mode.first_extrinsics * mode.camera_pose *
+                                   mode.odometry.vehicle_from_camera().inverse());
       score_tracks(mode, t, pinhole, filtered);
       if (i > 0) {
         FrameRow row;

@@ -12,6 +12,7 @@
 #include "hal/result.hpp"
 #include "map_score.hpp"
 #include "mocks/sim/config.hpp"
+#include "sim_head.hpp"
 #include "trajectory_metrics.hpp"
 #include "vo/params.hpp"
 
@@ -31,6 +32,10 @@ struct RunOptions {
   bool map = false;
   // With map: where map_<scenario>_cov<NN>_<estimator>_mask<on|off>.png go (MapScore::comparison).
   std::string map_picture_dir = {};
+  // The cameras on the simulated pan/tilt unit (fixed: the fixed camera), and how each frame's extrinsics
+  // are taken from the unit's samples.
+  mocks::sim::HeadConfig head = {};
+  HeadLookup head_lookup = HeadLookup::kInterpolated;
 };
 
 struct ModeResult {
@@ -38,6 +43,10 @@ struct ModeResult {
   double path_length_m = 0;
   double end_drift_percent = 0;
   double ate_m = 0;
+  // The vehicle poses' rotation error, RMS, and that of each step (frame to frame, mean): where errors of a
+  // moving head's extrinsics show, a constant one in the first, one that changes from frame to frame in both.
+  double ate_deg = 0;
+  double rpe1_deg = 0;
   int failures = 0;  // frames where the VO step failed (odometry bridged them in filter-on mode)
   // Filter on: steps whose vision pose the gate replaced (it left the trusted prior's uncertainty), and
   // among them those where vision found no pose at all, carried by the gate's motion or the odometry.
@@ -55,6 +64,7 @@ struct ModeResult {
   int slip_frames = 0, slip_frames_flagged = 0, distrusted_frames = 0;
   int stuck_frames = 0, stuck_frames_flagged = 0;  // standing while the wheels spin
   double median_step_ms = 0;
+  int head_missing_frames = 0;  // frames whose head pose had no answer: vision only, previous extrinsics
 };
 
 // One VO step of one mode, to see which steps make the drift.

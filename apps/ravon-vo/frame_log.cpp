@@ -1,8 +1,16 @@
 #include "frame_log.hpp"
 
 #include <cstdio>
+#include <numbers>
+
+#include "timesync/lookup_status.hpp"
 
 namespace ravon::apps {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+}  // namespace
 
 hal::Result<FrameLog> FrameLog::open(const std::filesystem::path& file) {
   FrameLog log;
@@ -14,19 +22,19 @@ hal::Result<FrameLog> FrameLog::open(const std::filesystem::path& file) {
          "refine_ms,detect_ms,total_ms,camera_lost,vo_restarted,tracked_across_gap,clock_step,odometry,"
          "prior_distrusted,filter_overruled,wrong_flow,device_ticks,window_active,window_frames,"
          "window_tracks,window_observations,wheel_factors,wheel_factor,wheel_weight,window_iterations,"
-         "window_ms,receive_to_pose_ms\n";
+         "window_ms,receive_to_pose_ms,head,pan_deg,tilt_deg\n";
   return log;
 }
 
 void FrameLog::write(const PoseRecord& record) {
-  char line[768];
+  char line[896];
   const vo::FrameReport& r = record.report;
   const auto& t = r.times;
   const vo::WindowReport& w = r.window;
   std::snprintf(
       line, sizeof line,
       "%llu,%.6f,%d,\"%s\",%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%d,%d,%d,%d,"
-      "\"%s\",%d,%d,%d,%llu,%d,%d,%d,%d,%d,%d,%.4f,%d,%.3f,%.3f\n",
+      "\"%s\",%d,%d,%d,%llu,%d,%d,%d,%d,%d,%d,%.4f,%d,%.3f,%.3f,",
       static_cast<unsigned long long>(record.index), static_cast<double>(record.t_ns) * 1e-9,
       record.vo_ok ? 1 : 0, record.camera_lost ? "camera lost" : vo::to_string(r.failure),
       r.new_keyframe ? 1 : 0, r.features, r.tracked, r.stereo_matched, r.inliers, r.hypotheses_scored,
@@ -38,6 +46,13 @@ void FrameLog::write(const PoseRecord& record) {
       static_cast<unsigned long long>(record.device_ticks), w.active ? 1 : 0, w.frames, w.landmarks,
       w.observations, w.wheel_factors, w.wheel_factor ? 1 : 0, w.wheel_weight, w.iterations, w.solve_ms,
       static_cast<double>(record.ingest_to_pose_ns) * 1e-6);
+  out_ << line;
+  if (!record.head) {
+    out_ << "\"fixed\",,\n";
+    return;
+  }
+  std::snprintf(line, sizeof line, "\"%s\",%.4f,%.4f\n", timesync::to_string(record.head->status),
+                record.head->pan_rad * kDegPerRad, record.head->tilt_rad * kDegPerRad);
   out_ << line;
 }
 

@@ -12,10 +12,12 @@
 #include <string>
 
 #include "hal/calibration.hpp"
+#include "hal/pan_tilt_chain.hpp"
 #include "hal/result.hpp"
 #include "hal/stereo_camera.hpp"
 #include "hal/stereo_frame.hpp"
 #include "mocks/sim/config.hpp"
+#include "mocks/sim/head.hpp"
 #include "mocks/sim/wheels.hpp"
 
 namespace ravon::apps {
@@ -52,6 +54,10 @@ class FrameSource {
   virtual hal::CameraStatistics statistics() const { return {}; }
   // The simulated world's encoder DSP, for the odometry that goes with its frames; null elsewhere.
   virtual const mocks::sim::WheelSimulator* simulated_wheels() const { return nullptr; }
+  // The simulated world's pan/tilt unit and its chain on the vehicle (it moves unless its profile is
+  // fixed); null elsewhere.
+  virtual const mocks::sim::HeadSimulator* simulated_head() const { return nullptr; }
+  virtual const hal::PanTiltChain* simulated_head_chain() const { return nullptr; }
   // kEndOfStream after the last frame; live sources: kTimeout when no pair came in their receive timeout.
   virtual hal::Result<SourceFrame> next() = 0;
 };

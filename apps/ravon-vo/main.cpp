@@ -81,6 +81,15 @@ int main(int argc, char** argv) {
   app.add_flag("--real-time", real_time,
                "play the simulated world or a dataset in real time, as a live source comes (always so with "
                "--odometry-dds, whose odometry comes in real time)");
+  odometry_input::HeadTiming head_timing = odometry_input::HeadTiming::kInterpolate;
+  app.add_option("--head-timing", head_timing,
+                 "cameras on a pan/tilt unit: each frame's head pose interpolated at the exposure's mid-time "
+                 "(interpolate), or the unit's last sample before it (last_before: the naive misuse, to "
+                 "measure what it costs)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, odometry_input::HeadTiming>{
+          {"interpolate", odometry_input::HeadTiming::kInterpolate},
+          {"last_before", odometry_input::HeadTiming::kLastBefore}}))
+      ->capture_default_str();
   std::optional<std::string> dds_odometry;
   app.add_option("--odometry-dds", dds_odometry,
                  "take the wheel odometry from this ROS 2 topic over DDS (e.g. /odom, as ravon-odom-node "
@@ -144,7 +153,7 @@ int main(int argc, char** argv) {
   if (estimator) rig.vo.estimator = *estimator;
   if (!keystore.empty()) rig.dds.security.keystore = keystore;
   if (!enclave.empty()) rig.dds.security.enclave = enclave;
-  auto setup = apps::open_rig(rig, dds_odometry);
+  auto setup = apps::open_rig(rig, dds_odometry, head_timing);
   if (!setup) {
     spdlog::error("{}", setup.error().message);
     return 1;
@@ -156,11 +165,14 @@ int main(int argc, char** argv) {
     }
   }
   apps::FrameSource& frames = *setup->frames;
-  spdlog::info("{}: {}, odometry {}", frames.description(),
+  spdlog::info("{}: {}, odometry {}{}", frames.description(),
                frames.live() ? std::string("live") : std::to_string(frames.frame_count()) + " frames",
                dds_odometry  ? "DDS " + *dds_odometry
                : setup->feed ? rig::to_string(rig.can.backend)
-                             : "none");
+                             : "none",
+               setup->head ? std::string(", cameras on a pan/tilt unit (") +
+                                 odometry_input::to_string(setup->head->timing()) + ")"
+                           : "");
   if (real_time) setup->options.real_time = !frames.live();
   if (setup->options.real_time) spdlog::info("playing the frames in real time");
 
@@ -229,6 +241,7 @@ int main(int argc, char** argv) {
   auto summary =
       apps::run_pipeline(frames, setup->priors ? &*setup->priors : nullptr, setup->feed.get(), options, sink);
   if (setup->feed) setup->feed->stop();
+  if (setup->head_feed) setup->head_feed->stop();
   const std::optional<apps::MapReport> map_report =
       map_stage ? std::optional(map_stage->finish()) : std::nullopt;
   if (!summary) {

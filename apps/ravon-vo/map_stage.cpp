@@ -68,9 +68,16 @@ void MapStage::on_step(const vo::StereoOdometry& odometry, const PoseRecord& rec
     slot.t_ns = record.t_ns;
     odometry.rectified_left().copyTo(slot.left);
     odometry.rectified_right().copyTo(slot.right);
-    if (!vehicle_from_camera_) vehicle_from_camera_ = map_vehicle_from_camera(odometry.vehicle_from_camera());
-    slot.odom_from_camera = *vehicle_from_camera_ * record.camera_pose;
-    slot.odom_from_vehicle = slot.odom_from_camera * vehicle_from_camera_->inverse();
+    if (record.head) {
+      // A moving head: the frame's own extrinsics, as in the vehicle pose.
+      slot.odom_from_vehicle = record.vehicle_pose;
+      slot.odom_from_camera = record.vehicle_pose * odometry.vehicle_from_camera();
+    } else {
+      if (!vehicle_from_camera_)
+        vehicle_from_camera_ = map_vehicle_from_camera(odometry.vehicle_from_camera());
+      slot.odom_from_camera = *vehicle_from_camera_ * record.camera_pose;
+      slot.odom_from_vehicle = slot.odom_from_camera * vehicle_from_camera_->inverse();
+    }
     slot.wrong_flow.clear();
     for (const vo::TrackReport& track : odometry.report().tracks) {
       if (track.classification == vo::TrackClass::kWrongFlow) slot.wrong_flow.push_back(track.current);

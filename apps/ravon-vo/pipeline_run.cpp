@@ -223,22 +223,39 @@ class Run {
   // built by the vo stage from the frame it processed last, since the queue in between may drop frames.
   void pair() {
     pipeline::run_transform(mapped_, paired_, [&](Item& item) -> std::optional<Item> {
-      if (priors_ != nullptr && feed_ != nullptr) {
-        feed_->wait_for(hal::SystemTime{item.t_ns}, live_ ? options_.odometry_wait : kFiniteOdometryWait);
+      // One bound for both waits: the DSP's and the unit's samples come side by side.
+      const auto wait = live_ ? options_.odometry_wait : kFiniteOdometryWait;
+      const auto deadline = std::chrono::steady_clock::now() + wait;
+      if (priors_ != nullptr && feed_ != nullptr) feed_->wait_for(hal::SystemTime{item.t_ns}, wait);
+      if (options_.head_feed != nullptr) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        options_.head_feed->wait_for(hal::SystemTime{item.t_ns + options_.mid_exposure_offset_ns},
+                                     std::max(left, std::chrono::milliseconds(0)));
       }
       return std::move(item);
     });
   }
 
+  // `before`, `after`: a moving head's rectified extrinsics at `previous` and `now`; null where the head pose
+  // is unknown there. Fixed cameras: both null, and `moving` false.
   odometry_input::FramePrior prior_for(std::optional<hal::SystemTime> previous, hal::SystemTime now,
-                                       bool reanchored) const {
+                                       bool reanchored, bool moving, const Eigen::Isometry3d* before,
+                                       const Eigen::Isometry3d* after) const {
     if (priors_ == nullptr) return {};
-    odometry_input::FramePrior prior = priors_->build(previous, now);
+    const bool both = before != nullptr && after != nullptr;
+    odometry_input::FramePrior prior =
+        moving && both ? priors_->build(previous, now, *before, *after) : priors_->build(previous, now);
     // The frames on both sides of a re-anchoring are on different mappings: no delta across it.
     if (reanchored && !prior.vision_only()) {
       prior = {};
       prior.reason = odometry_input::NoPrior::kGap;
       prior.gap_cause = "camera clock re-anchored";
+    }
+    // The wheels' delta holds (the wheel trajectory goes on), but without both extrinsics no camera prior.
+    if (moving && !both && !prior.vision_only()) {
+      prior.prior.reset();
+      prior.reason = odometry_input::NoPrior::kNoHeadPose;
     }
     return prior;
   }
@@ -248,8 +265,14 @@ class Run {
     std::optional<vo::OdometryGate> gate;
     gate.emplace(options_.gate, options_.vo, odometry->geometry());
     odometry->set_track_filter(&*gate);
-    const Eigen::Isometry3d vehicle_from_camera = odometry->vehicle_from_camera();
-    const Eigen::Isometry3d camera_from_vehicle = vehicle_from_camera.inverse();
+    const odometry_input::HeadExtrinsics* head = options_.head;
+    const bool moving = head != nullptr;
+    const Eigen::Isometry3d fixed_extrinsics = odometry->vehicle_from_camera();
+    const Eigen::Isometry3d fixed_inverse = fixed_extrinsics.inverse();
+    // The rectified left camera's extrinsics at the first frame (the vehicle there is the world), and, on a
+    // moving head, at the previous frame and at the last frame with images, where the head was known.
+    std::optional<Eigen::Isometry3d> world_extrinsics;
+    std::optional<Eigen::Isometry3d> previous_extrinsics, last_frame_extrinsics;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     bool first_frame = true, after_gap = false;
     std::optional<hal::SystemTime> previous;
@@ -262,13 +285,25 @@ class Run {
       record.index = item->index;
       record.t_ns = item->t_ns;
       const hal::SystemTime now{item->t_ns};
+      Eigen::Isometry3d extrinsics = fixed_extrinsics;
+      const Eigen::Isometry3d* raw_head = nullptr;
+      if (moving) {
+        record.head = head->best_guess(hal::SystemTime{item->t_ns + options_.mid_exposure_offset_ns});
+        raw_head = &record.head->vehicle_from_camera;
+        extrinsics = odometry->rectified_extrinsics(*raw_head);
+      }
+      const bool head_known = !moving || record.head->known();
+      const Eigen::Isometry3d* known_extrinsics = moving && head_known ? &extrinsics : nullptr;
+      if (!world_extrinsics) world_extrinsics = extrinsics;
       // The frame that began a new mapping epoch may have been dropped on the way: the epoch tells it.
       // Placeholders carry no epoch of their own.
       const bool reanchored = previous && item->frame && item->epoch != previous_epoch;
       record.clock_step = reanchored && item->clock_step;
       record.clock_epoch = item->epoch;
-      record.odometry = prior_for(previous, now, reanchored);
+      record.odometry = prior_for(previous, now, reanchored, moving,
+                                  previous_extrinsics ? &*previous_extrinsics : nullptr, known_extrinsics);
       previous = now;
+      previous_extrinsics = known_extrinsics != nullptr ? std::optional(extrinsics) : std::nullopt;
       if (item->frame) previous_epoch = item->epoch;
       const vo::MotionPrior* prior = record.odometry.prior ? &*record.odometry.prior : nullptr;
       Eigen::Isometry3d delta = prior != nullptr ? prior->camera_delta : Eigen::Isometry3d::Identity();
@@ -283,8 +318,10 @@ class Run {
           std::optional<vo::StepResult> across;
           if (short_gap) {
             // The odometry over the whole gap, from the last frame the VO saw.
-            const odometry_input::FramePrior bridge = prior_for(last_frame_t, now, reanchored);
-            across = odometry->step(item->frame->stereo, bridge.prior ? &*bridge.prior : nullptr);
+            const odometry_input::FramePrior bridge =
+                prior_for(last_frame_t, now, reanchored, moving,
+                          last_frame_extrinsics ? &*last_frame_extrinsics : nullptr, known_extrinsics);
+            across = odometry->step(item->frame->stereo, bridge.prior ? &*bridge.prior : nullptr, raw_head);
           }
           if (across && across->ok) {
             record.vo_ok = true;
@@ -300,10 +337,10 @@ class Run {
               odometry->set_track_filter(&*gate);
             }
             record.vo_restarted = true;
-            odometry->step(item->frame->stereo, nullptr);
+            odometry->step(item->frame->stereo, nullptr, raw_head);
           }
         } else {
-          const vo::StepResult step = odometry->step(item->frame->stereo, prior);
+          const vo::StepResult step = odometry->step(item->frame->stereo, prior, raw_head);
           record.vo_ok = step.ok;
           if (step.ok) {
             delta = step.camera_delta;
@@ -331,9 +368,12 @@ class Run {
       if (item->frame) {
         last_frame_pose = pose;
         last_frame_t = now;
+        last_frame_extrinsics = previous_extrinsics;
       }
       record.camera_pose = pose;
-      record.vehicle_pose = vehicle_from_camera * pose * camera_from_vehicle;
+      // As StepResult::vehicle_pose, along the pipeline's own chain (which the odometry carries across
+      // failures and restarts): the first frame's extrinsics, then this frame's.
+      record.vehicle_pose = *world_extrinsics * pose * (moving ? extrinsics.inverse() : fixed_inverse);
       if (options_.tap != nullptr && record.vo_ok) options_.tap->on_step(*odometry, record);
       record.ingest_ns = item->ingest_ns;
       record.ingest_to_pose_ns = steady_ns() - item->ingest_ns;

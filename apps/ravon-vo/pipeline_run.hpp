@@ -6,8 +6,14 @@
 //    images cannot be read is such a placeholder too, with the pair's stamp.
 //  - time mapping: maps the left camera's device stamp onto system time (timesync::ClockMapper following the
 //    clock-step signal; SystemClockStepDetector raises it on live sources). Datasets keep their own stamps.
-//  - pairing: waits a bounded time for the odometry that covers the frame, and builds the motion prior
+//  - pairing: waits a bounded time for the odometry that covers the frame (and, for cameras on a moving head,
+//    the unit's sample after its exposure's mid-time, within the same bound), and builds the motion prior
 //    between the previous frame and this one (odometry_input::PriorBuilder), or says why there is none.
+//  - moving head (RunOptions::head): each frame's extrinsics at its exposure's mid-time; the prior goes
+//    through the extrinsics of both frames, the step gets the frame's own, the vehicle pose is the first
+//    frame's extrinsics * camera pose * this frame's inverse. A frame whose head pose has no answer runs
+//    vision-only, flagged kNoHeadPose, placed with the unit's newest sample before it (the first frame's
+//    guess, if it has none, stays the world's extrinsics).
 //  - vo: vo::StereoOdometry with the odometry gate, and the pose chaining of DESIGN.md step 8 (the odometry
 //    carries the pose where vision fails or the cameras are gone). StereoOdometry::step rectifies inside,
 //    so rectification runs on this thread and is not a stage of its own.
@@ -25,6 +31,8 @@
 
 #include "frame_source.hpp"
 #include "hal/result.hpp"
+#include "odometry_input/head_extrinsics.hpp"
+#include "odometry_input/head_feed.hpp"
 #include "odometry_input/odometry_feed.hpp"
 #include "odometry_input/prior_builder.hpp"
 #include "pipeline/bounded_queue.hpp"
@@ -76,6 +84,13 @@ struct RunOptions {
   // VO's thread.
   bool overlay = false;
   StereoTap* tap = nullptr;  // null: none; must outlive the run
+  // Cameras on a pan/tilt unit: each frame's head pose, and the feed to wait for it (both must outlive the
+  // run). Null: fixed cameras.
+  const odometry_input::HeadExtrinsics* head = nullptr;
+  const odometry_input::HeadFeed* head_feed = nullptr;
+  // From a frame's system time to its exposure's mid-time, where the head is looked up: 0 for a camera that
+  // stamps the middle (the simulator), half the exposure time for one that stamps its start.
+  std::int64_t mid_exposure_offset_ns = 0;
 };
 
 // One pose, as the output stage sees it.
@@ -92,6 +107,9 @@ struct PoseRecord {
   bool clock_step = false;  // the first frame processed after a system clock step re-anchored the mapper
   std::uint32_t clock_epoch = 0;
   odometry_input::FramePrior odometry;  // the prior built for this frame (or why there is none)
+  // Cameras on a moving head: the head at the exposure's mid-time (not kPose: the guess the frame was
+  // placed with, HeadExtrinsics::best_guess). Absent: fixed cameras.
+  std::optional<odometry_input::FrameHead> head;
   bool vo_ok = false;
   int wrong_flow = 0;      // tracks the gate classified as wrong optical flow
   vo::FrameReport report;  // the per-track list only with RunOptions::overlay

@@ -1,8 +1,13 @@
 #include "rig_setup.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include "drivers/aravis/stereo_camera.hpp"
 #include "mocks/dataset/opencv_stereo_calibration.hpp"
+#include "mocks/sim/world.hpp"
+#include "odometry_input/rig_head_source.hpp"
 #include "odometry_input/rig_source.hpp"
+#include "timesync/head_kinematics.hpp"
 #include "vo/hal_transform.hpp"
 #include "vo/stereo_odometry.hpp"
 
@@ -37,6 +42,44 @@ hal::Result<std::unique_ptr<FrameSource>> open_frames(const rig::RigConfig& rig,
       return open_dataset(rig.source.folder);
   }
   return hal::make_error(hal::ErrorCode::kConfig, "rig '" + rig.name + "': unknown source kind");
+}
+
+// The chain of the cameras' pan/tilt unit: the rig's head:, else the simulated world's when its head moves;
+// none for fixed cameras.
+std::optional<hal::PanTiltChain> head_chain(const rig::RigConfig& rig, const FrameSource& frames) {
+  if (rig.head) return rig.head;
+  const bool moving_sim = rig.source.kind == rig::SourceKind::kSim &&
+                          rig.source.sim.head.profile != mocks::sim::HeadProfile::kFixed;
+  if (moving_sim && frames.simulated_head_chain() != nullptr) return *frames.simulated_head_chain();
+  return std::nullopt;
+}
+
+// From a frame's system time to its exposure's mid-time. GigE Vision cameras stamp the exposure's start: half
+// a fixed exposure_us; the simulator and the datasets stamp the middle.
+std::int64_t mid_exposure_offset_ns(const rig::RigConfig& rig) {
+  if (!rig.cameras) return 0;
+  const auto& exposure = rig.cameras->left.exposure_us;
+  if (rig.cameras->left.auto_exposure || !exposure) {
+    spdlog::warn(
+        "rig '{}': no fixed exposure_us; each frame's head pose is taken at its stamp, not at the "
+        "exposure's mid-time",
+        rig.name);
+    return 0;
+  }
+  return std::llround(*exposure * 500.0);
+}
+
+hal::Status open_head(const rig::RigConfig& rig, const hal::PanTiltChain& chain,
+                      odometry_input::RigHeadSource source, odometry_input::HeadTiming timing, Setup& setup) {
+  auto feed =
+      odometry_input::HeadFeed::start(std::move(source.source), odometry_input::head_feed_config_of(source));
+  if (!feed) return tl::unexpected(feed.error());
+  setup.head_feed = std::move(*feed);
+  setup.head = std::make_unique<odometry_input::HeadExtrinsics>(&setup.head_feed->history(), chain, timing);
+  setup.options.head = setup.head.get();
+  setup.options.head_feed = setup.head_feed.get();
+  setup.options.mid_exposure_offset_ns = mid_exposure_offset_ns(rig);
+  return {};
 }
 
 }  // namespace
@@ -78,8 +121,8 @@ hal::Status join_dds(Setup& setup) {
   return {};
 }
 
-hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::string>& dds_odometry_topic) {
-  if (auto fixed = rig::require_fixed_cameras(rig, "ravon-vo"); !fixed) return tl::unexpected(fixed.error());
+hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::string>& dds_odometry_topic,
+                            odometry_input::HeadTiming head_timing) {
   Setup setup;
   setup.security =
       drivers::dds::keystore::with_ros_environment({rig.dds.security.keystore, rig.dds.security.enclave});
@@ -96,15 +139,35 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
   if (!frames) return tl::unexpected(frames.error());
   setup.frames = std::move(*frames);
 
+  const std::optional<hal::PanTiltChain> chain = head_chain(rig, *setup.frames);
   hal::StereoCalibration calibration = setup.frames->calibration();
   if (rig.vehicle_from_camera) calibration.body_from_left = *rig.vehicle_from_camera;
+  if (chain) {
+    calibration.body_from_left = mocks::sim::to_rigid_transform(timesync::vehicle_from_camera(*chain, 0, 0));
+  }
   auto probe = vo::StereoOdometry::create(calibration, rig.vo);
   if (!probe) return tl::unexpected(probe.error());
   setup.vehicle_from_camera = probe->vehicle_from_camera();
   setup.geometry = probe->geometry();
   options.calibration = calibration;
+  const mocks::sim::HeadSimulator* world_head = chain ? setup.frames->simulated_head() : nullptr;
 
   if (dds_odometry_topic) {
+    if (chain) {
+      if (world_head == nullptr) {
+        return hal::make_error(
+            hal::ErrorCode::kConfig,
+            "rig '" + rig.name +
+                "': odometry over DDS with a pan/tilt unit on CAN: the unit's angles do not "
+                "come over DDS; run with the rig's own CAN backend");
+      }
+      const auto& samples = world_head->samples();
+      auto unit = odometry_input::sim_ptu_source(samples, rig.time.ptu_clock, rig.can.mock_bitrate);
+      if (!unit) return tl::unexpected(unit.error());
+      if (auto opened = open_head(rig, *chain, {std::move(*unit), samples.size()}, head_timing, setup);
+          !opened)
+        return tl::unexpected(opened.error());
+    }
     if (auto joined = join_dds(setup); !joined) return tl::unexpected(joined.error());
     drivers::dds::OdometrySubscriberConfig subscription;
     subscription.topic = *dds_odometry_topic;
@@ -119,12 +182,16 @@ hal::Result<Setup> open_rig(const rig::RigConfig& rig, const std::optional<std::
     options.real_time = !setup.frames->live();
     return setup;
   }
-  if (rig.can.backend == rig::CanBackend::kNone) return setup;
-  auto odometry = odometry_input::make_rig_source(rig, setup.frames->simulated_wheels());
-  if (!odometry) return tl::unexpected(odometry.error());
-  if (!odometry->source) return setup;
-  const odometry_input::FeedConfig feed_config = odometry_input::feed_config_of(*odometry);
-  auto feed = odometry_input::OdometryFeed::start(std::move(odometry->source), feed_config);
+  if (rig.can.backend == rig::CanBackend::kNone && !chain) return setup;
+  auto sources = odometry_input::make_rig_sources(rig, setup.frames->simulated_wheels(), world_head);
+  if (!sources) return tl::unexpected(sources.error());
+  if (chain) {
+    if (auto opened = open_head(rig, *chain, std::move(sources->head), head_timing, setup); !opened)
+      return tl::unexpected(opened.error());
+  }
+  if (!sources->odometry.source) return setup;
+  const odometry_input::FeedConfig feed_config = odometry_input::feed_config_of(sources->odometry);
+  auto feed = odometry_input::OdometryFeed::start(std::move(sources->odometry.source), feed_config);
   if (!feed) return tl::unexpected(feed.error());
   setup.feed = std::move(*feed);
   setup.priors.emplace(setup.feed.get(), setup.vehicle_from_camera, odometry_input::prior_config_of(rig));

@@ -1,6 +1,8 @@
 #pragma once
 // From a rig configuration to what the pipeline runs: the frame source, the odometry feed and prior
-// builder (when the rig has odometry), and the pipeline's time, VO and filter settings. --sim, --kitti and
+// builder (when the rig has odometry), the head feed and per-frame extrinsics (cameras on a pan/tilt unit:
+// the rig's head:, or a simulated world whose head moves), and the pipeline's time, VO and filter settings.
+// --sim, --kitti and
 // --asl without a rig file are rigs too (rig::simulated_rig, dataset_rig).
 #include <chrono>
 #include <filesystem>
@@ -14,6 +16,8 @@
 #include "drivers/dds/vo_publisher.hpp"
 #include "frame_source.hpp"
 #include "hal/result.hpp"
+#include "odometry_input/head_extrinsics.hpp"
+#include "odometry_input/head_feed.hpp"
 #include "odometry_input/odometry_feed.hpp"
 #include "odometry_input/prior_builder.hpp"
 #include "pipeline_run.hpp"
@@ -29,7 +33,12 @@ struct Setup {
   std::unique_ptr<FrameSource> frames;
   std::unique_ptr<odometry_input::OdometryFeed> feed;  // null: no odometry
   std::optional<odometry_input::PriorBuilder> priors;
-  Eigen::Isometry3d vehicle_from_camera = Eigen::Isometry3d::Identity();  // of the rectified left camera
+  // Cameras on a pan/tilt unit (null: fixed). options.head and options.head_feed point at them, which
+  // stay where they are when the setup moves.
+  std::unique_ptr<odometry_input::HeadFeed> head_feed;
+  std::unique_ptr<odometry_input::HeadExtrinsics> head;
+  // Of the rectified left camera; on a pan/tilt unit, at zero joint angles.
+  Eigen::Isometry3d vehicle_from_camera = Eigen::Isometry3d::Identity();
   vo::StereoGeometry geometry;  // the rectified pair's, as the VO sees it
   RunOptions options;
 };
@@ -48,9 +57,12 @@ hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder);
 
 // Opens the source and starts the odometry feed: from the rig's CAN side, or, when `dds_odometry_topic`
 // is given, from that ROS 2 odometry topic over DDS (another computer's ravon-odom-node) instead; a finite
-// source then plays in real time (RunOptions::real_time), as that odometry comes.
-hal::Result<Setup> open_rig(const rig::RigConfig& rig,
-                            const std::optional<std::string>& dds_odometry_topic = std::nullopt);
+// source then plays in real time (RunOptions::real_time), as that odometry comes. A pan/tilt unit is read
+// from the rig's CAN side (odometry_input::make_rig_sources), or from the simulated world's; `head_timing`
+// picks how each frame's head pose is taken (kLastBefore only to measure that misuse).
+hal::Result<Setup> open_rig(
+    const rig::RigConfig& rig, const std::optional<std::string>& dds_odometry_topic = std::nullopt,
+    odometry_input::HeadTiming head_timing = odometry_input::HeadTiming::kInterpolate);
 
 // Joins the DDS domain as the setup's enclave (or unsecured, with a warning), unless it already has; a
 // secured run calls it at start, so that a bad keystore stops the program there.

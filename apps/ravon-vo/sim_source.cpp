@@ -11,6 +11,8 @@ class SimSource : public FrameSource {
   TruthFrame truth_frame() const override { return TruthFrame::kVehicle; }
   SourceClock clock() const override { return SourceClock::kSimulated; }
   const mocks::sim::WheelSimulator* simulated_wheels() const override { return &world_->wheels(); }
+  const mocks::sim::HeadSimulator* simulated_head() const override { return &world_->head(); }
+  const hal::PanTiltChain* simulated_head_chain() const override { return &world_->head_chain(); }
   std::size_t frame_count() const override { return world_->frame_count(); }
   std::string description() const override {
     return std::string("simulated world, scenario ") + mocks::sim::to_string(world_->config().scenario);

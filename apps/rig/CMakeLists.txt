@@ -10,6 +10,7 @@ add_library(
   src/mounting.cpp
   src/extrinsics_section.cpp
   src/head_section.cpp
+  src/sim_head_section.cpp
   src/time_section.cpp
   src/vo_section.cpp
   src/dds_section.cpp

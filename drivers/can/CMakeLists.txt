@@ -1,4 +1,4 @@
-# ravon::can: CAN buses (SocketCAN, SLCAN), the encoder DSP and pan/tilt unit protocols and wheel kinematics.
+# ravon::can: CAN buses (SocketCAN, SLCAN, one bus shared in a process), the encoder DSP and pan/tilt unit protocols and wheel kinematics.
 ravon_add_library(NAME can FOLDER ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     src/dsp_codec.cpp
@@ -6,6 +6,7 @@ ravon_add_library(NAME can FOLDER ${CMAKE_CURRENT_SOURCE_DIR}
     src/frame_fields.cpp
     src/ptu_codec.cpp
     src/ptu_decoder.cpp
+    src/shared_can_bus.cpp
     src/slcan_bus.cpp
     src/slcan_protocol.cpp
     src/socketcan_bus.cpp

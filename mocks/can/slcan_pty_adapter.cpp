@@ -22,6 +22,10 @@ hal::Error os_error(const std::string& what) {
   return {hal::ErrorCode::kIo, what + ": " + std::strerror(errno)};
 }
 
+bool is_transmission(std::string_view line) {
+  return !line.empty() && std::string_view("tTrRdDbB").find(line[0]) != std::string_view::npos;
+}
+
 }  // namespace
 
 hal::Result<std::unique_ptr<SlcanPtyAdapter>> SlcanPtyAdapter::create(
@@ -84,13 +88,34 @@ void SlcanPtyAdapter::serve() {
       if (line == "C") open_ = false;
       if (line == "Z1") timestamps_ = true;
       if (line == "Z0") timestamps_ = false;
-      // Every command is accepted; a transmitted frame is acknowledged as adapters do ('z').
-      const bool transmit = !line.empty() && (line[0] == 't' || line[0] == 'T');
-      const char* answer = transmit ? "z\r" : "\r";
+      // Every other command is accepted.
+      const char* answer = is_transmission(line) ? transmit(line) : "\r";
       std::scoped_lock lock(write_mutex_);
       (void)!::write(master_.get(), answer, std::strlen(answer));
     }
   }
+}
+
+// Acknowledged as adapters do ('z'), or refused (BEL).
+const char* SlcanPtyAdapter::transmit(std::string_view line) {
+  if (!open_) return "\a";
+  auto parsed = slcan::parse_frame(line);
+  if (!parsed) return "\a";
+  parsed->frame.received = hal::HostTime{std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                             std::chrono::system_clock::now().time_since_epoch())
+                                             .count()};
+  std::scoped_lock lock(transmitted_mutex_);
+  if (transmitted_.size() >= kTransmitQueue) return "\a";
+  transmitted_.push_back(parsed->frame);
+  return "z\r";
+}
+
+std::optional<hal::CanFrame> SlcanPtyAdapter::take_transmitted() {
+  std::scoped_lock lock(transmitted_mutex_);
+  if (transmitted_.empty()) return std::nullopt;
+  hal::CanFrame frame = transmitted_.front();
+  transmitted_.pop_front();
+  return frame;
 }
 
 hal::Status SlcanPtyAdapter::send(const hal::CanFrame& frame) {

@@ -9,6 +9,7 @@ ravon_add_library(NAME mocks_sim FOLDER ${PROJECT_SOURCE_DIR}/mocks SOURCES
   disturbers.cpp
   flow_truth.cpp
   gl_context.cpp
+  head.cpp
   obstacle_truth.cpp
   primitives.cpp
   renderer.cpp
@@ -22,4 +23,4 @@ ravon_add_library(NAME mocks_sim FOLDER ${PROJECT_SOURCE_DIR}/mocks SOURCES
   world.cpp)
 target_link_libraries(ravon_mocks_sim
   PUBLIC ravon::hal Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_calib3d OpenGL::OpenGL OpenGL::EGL)
+  PRIVATE ravon::can ravon::timesync opencv_imgproc opencv_calib3d OpenGL::OpenGL OpenGL::EGL)

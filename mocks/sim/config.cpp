@@ -1,6 +1,8 @@
 #include "mocks/sim/config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace ravon::mocks::sim {
@@ -99,6 +101,41 @@ hal::Status validate(const SimConfig& config) {
   if (scene.terrain_cell_m < 0.1 || scene.terrain_cell_m > 5)
     return refuse("scene.terrain_cell_m", "must be 0.1..5 m");
   if (scene.margin_m < 5 || scene.margin_m > 500) return refuse("scene.margin_m", "must be 5..500 m");
+  return validate(config.head);
+}
+
+hal::Status validate(const HeadConfig& head) {
+  const auto within = [](double value, double low, double high) { return value >= low && value <= high; };
+  if (!within(head.pan_limit_rad, 0, std::numbers::pi) ||
+      !within(head.tilt_limit_rad, 0, std::numbers::pi / 2))
+    return refuse("head.pan_limit_rad/tilt_limit_rad", "must be 0..180 and 0..90 degrees");
+  if (!within(head.pan_amplitude_rad, 0, head.pan_limit_rad) ||
+      !within(head.tilt_amplitude_rad, 0, head.tilt_limit_rad))
+    return refuse("head.pan_amplitude_rad/tilt_amplitude_rad", "must be within the joint's limit");
+  if (!(head.max_rate_rad_s > 0) || head.max_rate_rad_s > 120 * kRadPerDeg)
+    return refuse("head.max_rate_rad_s", "must be in (0, 120] degrees per second");
+  if (!within(head.pan_frequency_hz, 0, 10) || !within(head.tilt_frequency_hz, 0, 10))
+    return refuse("head.pan_frequency_hz/tilt_frequency_hz", "must be 0..10 Hz");
+  if (head.profile == HeadProfile::kSinusoid && std::max(head.pan_amplitude_rad * head.pan_frequency_hz,
+                                                         head.tilt_amplitude_rad * head.tilt_frequency_hz) *
+                                                        2 * std::numbers::pi >
+                                                    head.max_rate_rad_s * (1 + 1e-9))
+    return refuse("head.pan_frequency_hz/tilt_frequency_hz", "swing faster than head.max_rate_rad_s allows");
+  if (head.step_period_s * head.max_rate_rad_s <
+      2 * std::max(head.pan_amplitude_rad, head.tilt_amplitude_rad))
+    return refuse("head.step_period_s", "is too short to move between two targets at head.max_rate_rad_s");
+  if (!within(head.rate_hz, 1, 1000)) return refuse("head.rate_hz", "must be 1..1000 Hz");
+  if (!within(head.angle_noise_rad, 0, kRadPerDeg))
+    return refuse("head.angle_noise_rad", "must be 0..1 degree");
+  if (std::abs(head.clock_skew_ppm) > 1000) return refuse("head.clock_skew_ppm", "must be within +-1000 ppm");
+  if (head.latency_ns < 0 || head.jitter_mean_ns < 0)
+    return refuse("head.latency_ns/jitter_mean_ns", "must not be negative");
+  if (!within(static_cast<double>(head.stamp_lag_ns), -1e9, 1e9))
+    return refuse("head.stamp_lag_ns", "must be within +-1 s");
+  if (head.first_sample_us > 0 || static_cast<std::uint64_t>(-head.first_sample_us) > head.clock_offset_us)
+    return refuse("head.first_sample_us", "must not be positive, nor reach back before the counter's zero");
+  if (!within(head.pan_axis_below_camera_m, 0, 1))
+    return refuse("head.pan_axis_below_camera_m", "must be 0..1 m");
   return {};
 }
 

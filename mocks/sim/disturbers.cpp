@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "mocks/sim/random.hpp"
 #include "primitives.hpp"
-#include "random.hpp"
 
 namespace ravon::mocks::sim {
 namespace {

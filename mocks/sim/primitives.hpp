@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 
 #include "mesh.hpp"
-#include "random.hpp"
+#include "mocks/sim/random.hpp"
 #include "textures.hpp"
 
 namespace ravon::mocks::sim {

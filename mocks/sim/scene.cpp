@@ -7,8 +7,8 @@
 #include <numbers>
 #include <vector>
 
+#include "mocks/sim/random.hpp"
 #include "primitives.hpp"
-#include "random.hpp"
 
 namespace ravon::mocks::sim {
 namespace {

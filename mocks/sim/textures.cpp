@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "random.hpp"
+#include "mocks/sim/random.hpp"
 
 namespace ravon::mocks::sim {
 namespace {

@@ -6,11 +6,12 @@
 
 #include "distortion.hpp"
 #include "disturbers.hpp"
-#include "random.hpp"
+#include "mocks/sim/random.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
 #include "sensor.hpp"
 #include "textures.hpp"
+#include "timesync/head_kinematics.hpp"
 
 namespace ravon::mocks::sim {
 namespace {
@@ -72,6 +73,8 @@ SimWorld::SimWorld(const SimConfig& config)
       terrain_(config.seed),
       trajectory_(config.scenario, config.wheels, terrain_),
       wheels_(config.seed, config.wheels, trajectory_, config.camera_clock.host_epoch_ns),
+      head_chain_(sim_head_chain(config.rig, config.head)),
+      head_(config.seed, config.head, trajectory_.duration_ns(), config.camera_clock.host_epoch_ns),
       camera_clock_{static_cast<std::uint64_t>(config.camera_clock.offset_ns), config.camera_clock.skew_ppm,
                     1'000'000'000, 64},
       vehicle_from_left_(make_vehicle_from_left(config.rig)),
@@ -97,6 +100,10 @@ hal::Result<std::unique_ptr<SimWorld>> SimWorld::create(const SimConfig& config)
   // The camera free-runs on its own clock: frame i is exposed when the device counter reads
   // offset + i * period; the host sees it after a constant latency plus exponential jitter.
   const double period_ticks = 1e9 / rig.frame_rate_hz;
+  // Every frame lies inside the wheel and head samples (one period of the slower one, and its skew, before
+  // they end), so that its odometry and head pose can be interpolated.
+  const auto sensors_margin_ns = static_cast<std::int64_t>(
+      std::ceil(1e9 / std::min(config.wheels.rate_hz, config.head.rate_hz) * 1.001));
   Rng jitter(config.seed, Stream::kCameraJitter);
   std::int64_t previous_arrival = 0;
   for (std::uint64_t i = 0;; ++i) {
@@ -104,7 +111,7 @@ hal::Result<std::unique_ptr<SimWorld>> SimWorld::create(const SimConfig& config)
         world->camera_clock_.offset_ticks +
         static_cast<std::uint64_t>(std::llround(static_cast<double>(i) * period_ticks));
     const auto t_ns = static_cast<std::int64_t>(std::llround(world->camera_clock_.true_ns_at(ticks)));
-    if (t_ns > world->trajectory_.duration_ns()) break;
+    if (t_ns > world->trajectory_.duration_ns() - sensors_margin_ns) break;
     hal::Stamps stamps;
     stamps.device = world->camera_clock_.wrap(ticks);
     const std::int64_t arrival =
@@ -150,8 +157,14 @@ const std::vector<MovingMesh>& SimWorld::disturber_meshes() const {
   return internals_->disturbers->meshes();
 }
 
+Eigen::Isometry3d SimWorld::vehicle_from_left_at(std::int64_t true_ns) const {
+  if (config_.head.profile == HeadProfile::kFixed) return vehicle_from_left_;
+  const JointAngles angles = head_.at(true_ns);
+  return timesync::vehicle_from_camera(head_chain_, angles.pan_rad, angles.tilt_rad);
+}
+
 Eigen::Isometry3d SimWorld::world_from_left_at(std::int64_t true_ns) const {
-  return trajectory_.at(true_ns).world_from_vehicle * vehicle_from_left_;
+  return trajectory_.at(true_ns).world_from_vehicle * vehicle_from_left_at(true_ns);
 }
 
 std::vector<hal::StampedPose> SimWorld::left_camera_trajectory() const {
@@ -210,7 +223,7 @@ hal::Status SimWorld::render_images(std::int64_t true_ns, const GroundTruthFrame
     in.disturbers->poses(t, world_from_vehicle, terrain_, in.blur_poses);
     poses_of(in.blur_poses);
     for (std::size_t camera = 0; camera < 2; ++camera) {
-      const Eigen::Isometry3d world_from_left = world_from_vehicle * vehicle_from_left_;
+      const Eigen::Isometry3d world_from_left = world_from_vehicle * vehicle_from_left_at(t);
       const Eigen::Isometry3d camera_pose =
           camera == 0 ? world_from_left
                       : world_from_left * truth.world_from_left.inverse() * truth.world_from_right;
@@ -244,7 +257,9 @@ hal::Result<SimFrame> SimWorld::next_frame() {
   truth.index = index;
   truth.true_ns = t;
   truth.world_from_vehicle = trajectory_.at(t).world_from_vehicle;
-  truth.world_from_left = truth.world_from_vehicle * vehicle_from_left_;
+  truth.vehicle_from_left = vehicle_from_left_at(t);
+  truth.head = head_.at(t);
+  truth.world_from_left = truth.world_from_vehicle * truth.vehicle_from_left;
   Eigen::Isometry3d left_from_right = Eigen::Isometry3d::Identity();
   left_from_right.translation() = Eigen::Vector3d(rig.baseline_m, 0, 0);
   truth.world_from_right = truth.world_from_left * left_from_right;

@@ -6,6 +6,9 @@ target_compile_definitions(apps_tests PRIVATE RAVON_SIM_BINARY="$<TARGET_FILE:ra
 # and the program under SIGTERM.
 ravon_add_test(ravon_vo_pipeline_tests SOURCES ravon_vo_pipeline_test.cpp ravon_vo_faults_test.cpp
   ravon_vo_unreadable_image_test.cpp thinned_path_test.cpp LINKS ravon_vo_app LABELS threaded)
+# Cameras on a moving pan/tilt head: the simulated unit on CAN into each frame's extrinsics, against the
+# fixed head; frames.csv's head columns.
+ravon_add_test(ravon_vo_head_tests SOURCES ravon_vo_head_test.cpp LINKS ravon_vo_app LABELS threaded CORES 1)
 # What goes out on /vo/odom and /vo/status, from pose records (no DDS).
 ravon_add_test(ravon_vo_publication_tests SOURCES vo_publication_test.cpp LINKS ravon_vo_app)
 ravon_add_test(ravon_vo_signal_tests SOURCES ravon_vo_signal_test.cpp LINKS ravon::hal LABELS threaded CORES 1)
@@ -56,3 +59,13 @@ ravon_add_test(ravon_vo_map_tests SOURCES ravon_vo_map_test.cpp LINKS ravon::dds
   LABELS threaded CORES 1)
 add_dependencies(ravon_vo_map_tests ravon-vo)
 target_compile_definitions(ravon_vo_map_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
+
+# ravon-ptu against the emulated pan/tilt unit: its server in this process, and ravon-fake-stereo --dsp-pty
+# serving it beside the DSP and the cameras (root adds the loopback addresses; without them that case skips).
+ravon_add_test(ravon_ptu_tests SOURCES ravon_ptu_test.cpp ${PROJECT_SOURCE_DIR}/tests/aravis/child_process.cpp
+  ${PROJECT_SOURCE_DIR}/tests/aravis/tsan_options.cpp LINKS ravon_fake_stereo_core ravon::aravis
+  LABELS threaded CORES 1)
+target_include_directories(ravon_ptu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/aravis)
+add_dependencies(ravon_ptu_tests ravon-ptu ravon-fake-stereo)
+target_compile_definitions(ravon_ptu_tests PRIVATE RAVON_PTU_BINARY="$<TARGET_FILE:ravon-ptu>"
+  RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")

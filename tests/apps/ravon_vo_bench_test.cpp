@@ -2,7 +2,8 @@
 // loopback and its encoder DSP, in step, on an SLCAN adapter emulated on a pty; ravon-vo --config on a bench
 // rig file reads them through Aravis and the SLCAN driver, live. The poses are matched to the simulated
 // frames by their device stamps and scored against the world's truth; the frames must have had the
-// odometry.
+// odometry. The same with the cameras on the simulated pan/tilt unit, panning, its frames on the DSP's
+// adapter: each frame must have had the head's pose, within half a degree of the unit's at its exposure.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,16 +31,31 @@ std::vector<std::string> split(const std::string& line, char separator) {
   return fields;
 }
 
-TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
-  const FakeRigAddresses rig{"127.0.6.1", "127.0.6.2", "BENCH-L", "BENCH-R"};
+// The fixed cameras' extrinsics, or the simulated pan/tilt unit's chain (mocks::sim::sim_head_chain) in the
+// rig's terms, with the unit's latency.
+constexpr const char* kFixedCameras =
+    "extrinsics:\n  vehicle_from_camera: {translation_m: [0.5, 0.15, 1.5], roll_deg: 0, pitch_deg: 5.729578, "
+    "yaw_deg: 0}\n";
+constexpr const char* kPanTiltHead =
+    "head:\n  vehicle_from_base: {translation_m: [0.5, 0, 1.38]}\n"
+    "  pan_from_tilt_joint: {translation_m: [0, 0, 0.12]}\n"
+    "  tilt_from_camera: {translation_m: [0, 0.15, 0], roll_deg: 0, pitch_deg: 5.729578, yaw_deg: 0}\n";
+
+// Runs the bench with the unit's profile (fixed or sinusoid) and scores it.
+void run_bench(const FakeRigAddresses& rig, mocks::sim::HeadProfile profile) {
+  const bool moving = profile != mocks::sim::HeadProfile::kFixed;
+  const std::string head_profile = mocks::sim::to_string(profile);
   if (auto why = aravis::testing::loopback_unavailable(rig))
     GTEST_SKIP() << "no loopback addresses: " << *why;
   fake_stereo::SourceOptions source;
   source.kind = "sim";
-  source.max_frames = 156;
+  source.max_frames = 155;
+  source.head_profile = profile;
   auto library = fake_stereo::load_library(source);
   ASSERT_TRUE(library) << library.error().message;
-  auto world = mocks::sim::SimWorld::create(mocks::sim::SimConfig{});
+  mocks::sim::SimConfig config;
+  config.head.profile = profile;
+  auto world = mocks::sim::SimWorld::create(config);
   ASSERT_TRUE(world) << world.error().message;
 
   const std::filesystem::path dir =
@@ -56,15 +72,15 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
          << "  pairing: {clock: device, tolerance_ms: 2}\n"
          << "calibration: {format: opencv, path: " << RAVON_SOURCE_DIR
          << "/apps/rig/examples/bench_calibration.yaml}\n"
-         << "extrinsics:\n  vehicle_from_camera: {translation_m: [0.5, 0.15, 1.5], roll_deg: 0, pitch_deg: "
-            "5.729578, yaw_deg: 0}\n"
+         << (moving ? kPanTiltHead : kFixedCameras)
          << "can: {backend: slcan, device: " << (dir / "slcan").string() << ", bitrate: 500000}\n"
          << "wheels: {mode: four_wheel, wheel_radius_m: 0.32, ticks_per_revolution: 2048, wheelbase_m: 1.6, "
             "track_m: 1.2}\n"
-         << "time: {camera_latency_ms: 4.0, dsp_latency_ms: 1.5, pairing_wait_ms: 50}\n";
+         << "time: {camera_latency_ms: 4.0, dsp_latency_ms: 1.5, ptu_latency_ms: 1.0, pairing_wait_ms: 50}\n";
   }
-  aravis::testing::ChildProcess server =
-      aravis::testing::serve(rig, source, "both", {"--fps", "10", "--dsp-pty", (dir / "slcan").string()});
+  aravis::testing::ChildProcess server = aravis::testing::serve(
+      rig, source, "both",
+      {"--fps", "10", "--dsp-pty", (dir / "slcan").string(), "--head-profile", head_profile});
   ASSERT_TRUE(server.running()) << server.output();
   const std::string command = std::string(RAVON_VO_BINARY) + " --config " + (dir / "bench.yaml").string() +
                               " --max-frames 150 --no-display --output " + (dir / "out").string() + " > " +
@@ -89,13 +105,15 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
     return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
   };
   const std::size_t odometry_column = column("odometry"), distrusted_column = column("prior_distrusted");
-  const std::size_t ticks_column = column("device_ticks");
+  const std::size_t ticks_column = column("device_ticks"), head_column = column("head");
+  const std::size_t pan_column = column("pan_deg");
   ASSERT_LT(ticks_column, columns.size());
   ASSERT_LT(odometry_column, columns.size());
   ASSERT_LT(distrusted_column, columns.size());
   EXPECT_LT(column("filter_overruled"), columns.size()) << header;
   std::vector<std::size_t> index;
-  std::vector<bool> with_odometry, distrusted;
+  std::vector<bool> with_odometry, distrusted, with_head;
+  std::vector<double> pan_deg;
   std::vector<Eigen::Isometry3d> estimate;
   std::size_t camera_lost_rows = 0;
   while (tum.peek() == '#') std::getline(tum, pose_line);  // trajectory.tum's header: its frame, its columns
@@ -120,6 +138,8 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
     estimate.push_back(pose);
     with_odometry.push_back(fields.at(odometry_column) == "\"ok\"");
     distrusted.push_back(fields.at(distrusted_column) == "1");
+    with_head.push_back(fields.at(head_column) == (moving ? "\"pose\"" : "\"fixed\""));
+    pan_deg.push_back(moving ? std::stod(fields.at(pan_column)) : 0.0);
   }
   // The cameras repeat the drive: score the longest stretch where the frames go forward.
   std::size_t best_from = 0, best_length = 0;
@@ -137,25 +157,52 @@ TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
     est.push_back(origin * estimate[i]);
     truth.push_back((*world)->trajectory().at((*world)->frame_true_ns(index[i])).world_from_vehicle);
   }
-  std::size_t skipped = 0, odometry_frames = 0, distrusted_frames = 0;
+  std::size_t skipped = 0, odometry_frames = 0, distrusted_frames = 0, head_frames = 0;
   for (std::size_t i = best_from + 1; i < best_from + best_length; ++i) {
     skipped += index[i] - index[i - 1] - 1;
     if (with_odometry[i]) ++odometry_frames;
     if (distrusted[i]) ++distrusted_frames;
+    if (with_head[i]) ++head_frames;
+  }
+  // The pan each frame was placed with, against the simulated unit's at that frame's exposure.
+  double worst_pan_deg = 0;
+  // Not the first two frames of a repetition: the unit jumps back with the images there, and its decoder
+  // refuses the jump as faster than a joint can turn until it takes a new baseline.
+  for (std::size_t i = best_from; i < best_from + best_length; ++i) {
+    if (index[i] < 2) continue;
+    const double truth_deg =
+        (*world)->head().at((*world)->frame_true_ns(index[i])).pan_rad / mocks::sim::kRadPerDeg;
+    worst_pan_deg = std::max(worst_pan_deg, std::abs(pan_deg[i] - truth_deg));
   }
   const eval::TrajectoryMetrics m = eval::evaluate(est, truth);
   std::printf(
-      "bench: %zu poses scored (frames %zu..%zu, %zu lost on the way), path %.2f m, end-point drift %.3f %%, "
-      "mean deviation %.4f m, ATE RMSE %.4f m; %zu with the odometry, %zu with the prior distrusted\n",
-      best_length, index[best_from], index[best_from + best_length - 1], skipped, m.path_length_m,
-      m.end_drift_percent, m.mean_deviation_m, m.ate_rmse_m, odometry_frames, distrusted_frames);
-  EXPECT_LE(m.end_drift_percent, 0.5);
+      "bench (head %s): %zu poses scored (frames %zu..%zu, %zu lost on the way), path %.2f m, end-point "
+      "drift %.3f %%, mean deviation %.4f m, ATE RMSE %.4f m; %zu with the odometry, %zu with the prior "
+      "distrusted, %zu with the head's pose, its pan at most %.3f degree off the unit's at the exposure\n",
+      head_profile.c_str(), best_length, index[best_from], index[best_from + best_length - 1], skipped,
+      m.path_length_m, m.end_drift_percent, m.mean_deviation_m, m.ate_rmse_m, odometry_frames,
+      distrusted_frames, head_frames, worst_pan_deg);
+  // A panning head drifts about twice as far as a fixed one (the simulator's sweep shows why).
+  EXPECT_LE(m.end_drift_percent, moving ? 1.0 : 0.5);
+  // Within 15 ms at the swing's 38 degrees/s; a frame out of step would be 3.8 degrees.
+  EXPECT_LT(worst_pan_deg, 0.5);
   EXPECT_LE(m.mean_deviation_m, 0.05);
   // The DSP is in step with the cameras: the frames have the odometry, and it agrees with the images.
   EXPECT_GE(odometry_frames, (best_length - 1) * 9 / 10);
   EXPECT_LE(distrusted_frames, (best_length - 1) / 10);
+  // The unit is in step too: each frame has the head's pose at its exposure.
+  EXPECT_GE(head_frames, (best_length - 1) * 9 / 10);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "top_view.png")) << "no top view of the live run";
   std::filesystem::remove_all(dir);
+}
+
+TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
+  run_bench({"127.0.6.1", "127.0.6.2", "BENCH-L", "BENCH-R"}, mocks::sim::HeadProfile::kFixed);
+}
+
+// The same with the cameras on the unit, panning +-30 degrees at 0.2 Hz, its frames on the DSP's adapter.
+TEST(RavonVoBench, APanningHeadOnTheDspsBusMeetsTheSameBar) {
+  run_bench({"127.0.6.3", "127.0.6.4", "BENCH-HL", "BENCH-HR"}, mocks::sim::HeadProfile::kSinusoid);
 }
 
 }  // namespace

@@ -111,7 +111,10 @@ TEST(DspPtyServer, SendsTheSamplesOnTheSlcanPtyInStepWithTheCameraCycle) {
   ASSERT_FALSE(timeline.samples.empty());
   const std::filesystem::path link =
       std::filesystem::temp_directory_path() / ("ravon_dsp_pty_" + std::to_string(getpid()));
-  auto server = DspPtyServer::start(timeline, timeline.frame_period_ns, link);
+  auto adapter = mocks::can::SlcanPtyAdapter::create(link);
+  ASSERT_TRUE(adapter) << adapter.error().message;
+  std::shared_ptr<mocks::can::SlcanPtyAdapter> shared_adapter = std::move(*adapter);
+  auto server = DspPtyServer::start(timeline, timeline.frame_period_ns, shared_adapter);
   ASSERT_TRUE(server) << server.error().message;
   // Nothing goes out before a host opens the channel; what fell due meanwhile is counted, not queued.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -152,6 +155,7 @@ TEST(DspPtyServer, SendsTheSamplesOnTheSlcanPtyInStepWithTheCameraCycle) {
   EXPECT_GE((*server)->statistics().sent, received.size() * 3);
   EXPECT_EQ((*server)->statistics().refused, 0u);
   server->reset();
+  shared_adapter.reset();
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(link))) << "the link is removed";
 }
 

@@ -4,7 +4,10 @@ target_compile_definitions(can_codec_tests PRIVATE RAVON_DSP_DBC="${RAVON_DSP_DB
 ravon_add_test(can_kinematics_tests SOURCES wheel_odometry_test.cpp LINKS ravon::can)
 ravon_add_test(can_slcan_protocol_tests SOURCES slcan_protocol_test.cpp LINKS ravon::can)
 ravon_add_test(can_slcan_pty_tests SOURCES slcan_bus_test.cpp LINKS ravon::can LABELS threaded)
-ravon_add_test(can_mock_tests SOURCES scripted_can_bus_test.cpp LINKS ravon::mocks_can LABELS threaded)
+ravon_add_test(can_mock_tests SOURCES scripted_can_bus_test.cpp slcan_pty_adapter_test.cpp LINKS ravon::mocks_can
+               LABELS threaded)
+# One bus shared by the DSP's and the pan/tilt unit's consumers in one process.
+ravon_add_test(can_shared_bus_tests SOURCES shared_can_bus_test.cpp LINKS ravon::mocks_can LABELS threaded)
 
 # SocketCAN against the real kernel stack. The host's kernel has no AF_CAN, so run-vm-test.sh boots a
 # small VM (Debian's kernel, BusyBox, vcan) and runs this static test binary inside it.

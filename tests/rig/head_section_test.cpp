@@ -144,16 +144,16 @@ TEST(HeadSection, StandsInForTheExtrinsicsThatGigeCamerasNeed) {
 TEST(HeadSection, IsRefusedByAProgramThatCannotFollowAMovingHeadWithItsName) {
   auto fixed = parse_head("");
   ASSERT_TRUE(fixed) << fixed.error().message;
-  EXPECT_TRUE(require_fixed_cameras(*fixed, "ravon-vo"));
+  EXPECT_TRUE(require_fixed_cameras(*fixed, "ravon-replay"));
   auto moving = parse_head(
       "head:\n"
       "  vehicle_from_base: {translation_m: [1, 0, 0.5]}\n"
       "  tilt_from_camera: {translation_m: [0.1, 0, 0]}\n");
   ASSERT_TRUE(moving) << moving.error().message;
-  const auto refused = require_fixed_cameras(*moving, "ravon-vo");
+  const auto refused = require_fixed_cameras(*moving, "ravon-replay");
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().code, hal::ErrorCode::kConfig);
-  EXPECT_THAT(refused.error().message, HasSubstr("ravon-vo does not follow yet"));
+  EXPECT_THAT(refused.error().message, HasSubstr("ravon-replay does not follow yet"));
 }
 
 }  // namespace head_section_test

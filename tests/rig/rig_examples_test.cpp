@@ -32,6 +32,7 @@ TEST(RigExamples, SimRunsTheSimulatedWorldWithItsOwnWheelsAndLatencies) {
   EXPECT_DOUBLE_EQ(rig.wheels->track_m, simulator_defaults.wheels.track_m);
   EXPECT_EQ(rig.time.camera_clock.transport_latency_ns, simulator_defaults.camera_clock.latency_ns);
   EXPECT_EQ(rig.time.dsp_clock.transport_latency_ns, simulator_defaults.wheels.latency_ns);
+  EXPECT_EQ(rig.time.ptu_clock.transport_latency_ns, simulator_defaults.head.latency_ns);
   EXPECT_TRUE(mocks::sim::validate(rig.source.sim));
 }
 

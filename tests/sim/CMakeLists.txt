@@ -6,8 +6,9 @@ ravon_add_test(sim_tests
     disturber_test.cpp
     clock_test.cpp
     wheels_test.cpp
+    head_test.cpp
     obstacle_truth_test.cpp
-  LINKS ravon::mocks_sim opencv_imgproc opencv_calib3d CORES 1)
+  LINKS ravon::mocks_sim ravon::timesync opencv_imgproc opencv_calib3d CORES 1)
 # The renderer tests use the library's private headers.
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/mocks/sim)
 

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "drivers/dds/host_clock.hpp"
+#include "source_pump.hpp"
 
 namespace ravon::odometry_input {
 namespace {
@@ -10,8 +11,6 @@ namespace {
 using drivers::dds::host_now;
 
 constexpr std::size_t kMaxGapsKept = 1024;
-constexpr auto kPollTimeout = std::chrono::milliseconds(100);
-constexpr auto kDisconnectedRetry = std::chrono::milliseconds(20);
 
 hal::Result<std::unique_ptr<timesync::OdometryHistory>> make_history(const FeedConfig& config) {
   if (config.silent_after_ns <= 0 || config.gap_flag_hold_ns < 0) {
@@ -90,40 +89,23 @@ void OdometryFeed::stop() {
 }
 
 void OdometryFeed::run_source() {
-  bool disconnected = false;
-  while (!stop_.load()) {
-    auto sample = source_->next(kPollTimeout);
-    if (sample) {
-      disconnected = false;
-      write(*sample, std::nullopt);
-      continue;
-    }
-    const hal::Error& error = sample.error();
-    if (error.code == hal::ErrorCode::kTimeout) continue;
-    if (error.code == hal::ErrorCode::kInvalidData) {
-      std::scoped_lock lock(mutex_);
-      ++statistics_.rejected;
-      continue;
-    }
-    if (error.code == hal::ErrorCode::kDisconnected) {
-      if (!disconnected) {
-        spdlog::warn("odometry source: {}", error.message);
+  detail::pump(
+      *source_, stop_, "odometry source",
+      [this](const hal::OdometrySample& sample) { write(sample, std::nullopt); },
+      [this](detail::PumpEvent event) {
+        if (event == detail::PumpEvent::kEnded) {
+          finish();
+          return;
+        }
         std::scoped_lock lock(mutex_);
+        if (event == detail::PumpEvent::kRejected) {
+          ++statistics_.rejected;
+          return;
+        }
         ++statistics_.source_errors;
-        if (last_stamp_) add_gap({*last_stamp_, std::nullopt, host_now(), std::nullopt, "disconnected"});
-      }
-      disconnected = true;
-      std::this_thread::sleep_for(kDisconnectedRetry);
-      continue;
-    }
-    if (error.code != hal::ErrorCode::kEndOfStream) {
-      spdlog::error("odometry source: {}", error.message);
-      std::scoped_lock lock(mutex_);
-      ++statistics_.source_errors;
-    }
-    finish();
-    return;
-  }
+        if (event == detail::PumpEvent::kDisconnected && last_stamp_)
+          add_gap({*last_stamp_, std::nullopt, host_now(), std::nullopt, "disconnected"});
+      });
 }
 
 void OdometryFeed::finish() {
@@ -243,13 +225,10 @@ std::optional<FeedGap> OdometryFeed::gap_between(hal::SystemTime from, hal::Syst
 }
 
 bool OdometryFeed::wait_for(hal::SystemTime t, std::chrono::milliseconds timeout) const {
-  const auto covered = [&] {
-    const auto newest = history_->newest();
-    return newest && newest->stamps.system && newest->stamps.system->ns >= t.ns;
-  };
   std::unique_lock lock(mutex_);
-  pushed_.wait_for(lock, timeout, [&] { return covered() || statistics_.finished || stop_.load(); });
-  return covered();
+  pushed_.wait_for(lock, timeout,
+                   [&] { return detail::covers(*history_, t) || statistics_.finished || stop_.load(); });
+  return detail::covers(*history_, t);
 }
 
 }  // namespace ravon::odometry_input

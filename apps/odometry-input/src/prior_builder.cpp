@@ -53,6 +53,8 @@ const char* to_string(NoPrior reason) {
       return "odometry gap";
     case NoPrior::kTooOld:
       return "odometry too old";
+    case NoPrior::kNoHeadPose:
+      return "head pose unknown";
   }
   return "?";
 }
@@ -88,7 +90,7 @@ PriorBuilder::PriorBuilder(const timesync::OdometryHistory* history,
                            const Eigen::Isometry3d& vehicle_from_camera, const PriorConfig& config)
     : history_(history), vehicle_from_camera_(vehicle_from_camera), config_(config) {}
 
-FramePrior PriorBuilder::build(std::optional<hal::SystemTime> previous, hal::SystemTime current) const {
+FramePrior PriorBuilder::delta(std::optional<hal::SystemTime> previous, hal::SystemTime current) const {
   if (history_ == nullptr) return none(NoPrior::kNoOdometry);
   if (!previous) return none(NoPrior::kFirstFrame);
   const timesync::Lookup to = history_->lookup(current);
@@ -106,7 +108,23 @@ FramePrior PriorBuilder::build(std::optional<hal::SystemTime> previous, hal::Sys
     return none(NoPrior::kTooOld);
   FramePrior prior = none(NoPrior::kNone);
   prior.delta = odometry_delta(from, to, current.ns - previous->ns, config_.noise);
-  prior.prior = vo::camera_prior(*prior.delta, vehicle_from_camera_, config_.uncertainty);
+  return prior;
+}
+
+FramePrior PriorBuilder::build(std::optional<hal::SystemTime> previous, hal::SystemTime current) const {
+  FramePrior prior = delta(previous, current);
+  if (prior.delta) prior.prior = vo::camera_prior(*prior.delta, vehicle_from_camera_, config_.uncertainty);
+  return prior;
+}
+
+FramePrior PriorBuilder::build(std::optional<hal::SystemTime> previous, hal::SystemTime current,
+                               const Eigen::Isometry3d& vehicle_from_camera_before,
+                               const Eigen::Isometry3d& vehicle_from_camera_now) const {
+  FramePrior prior = delta(previous, current);
+  if (prior.delta) {
+    prior.prior = vo::camera_prior(*prior.delta, vehicle_from_camera_before, vehicle_from_camera_now,
+                                   config_.uncertainty);
+  }
   return prior;
 }
 

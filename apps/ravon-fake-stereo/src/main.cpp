@@ -1,7 +1,8 @@
 // ravon-fake-stereo: the bench's camera pair. Two GigE Vision cameras (Aravis's fake GigE camera), one
 // per address, sending the images of a dataset folder (KITTI or ASL layout), a ravon recording, the
 // simulated world or synthetic pairs, stamped with the source's own times. With --dsp-pty it also serves the
-// simulated world's encoder DSP on an SLCAN adapter emulated on a pty, in step with the images.
+// simulated world's encoder DSP and pan/tilt unit on an SLCAN adapter emulated on a pty, in step with the
+// images; the unit takes the host's commands there.
 //
 // Loopback (the bench and the tests): each camera needs an address of its own on an interface. By default
 // the left one is 127.0.0.1 and the right one 127.0.0.2; the program adds 127.0.0.2 to lo when it runs as
@@ -16,6 +17,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
@@ -23,8 +25,11 @@
 
 #include "fake_stereo/dsp_pty_server.hpp"
 #include "fake_stereo/fake_camera.hpp"
+#include "fake_stereo/head_pty_server.hpp"
 #include "fake_stereo/loopback_address.hpp"
+#include "fake_stereo/served_head.hpp"
 #include "fake_stereo/source.hpp"
+#include "fake_stereo/wall_cycle.hpp"
 
 namespace {
 
@@ -49,6 +54,7 @@ int main(int argc, char** argv) {
   std::string cameras = "both";
   double duration_s = 0;
   std::string dsp_pty;
+  std::string head_profile = "fixed";
   app.add_option("--source", source.kind,
                  "Image source: synthetic, dataset (KITTI or ASL folder), recording (ravon ASL recording), "
                  "sim (the simulated world)")
@@ -76,14 +82,29 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s, "Seconds to serve; 0 serves until SIGINT or SIGTERM");
   app.add_option(
       "--dsp-pty", dsp_pty,
-      "Also serve the simulated world's encoder DSP (--source sim), in step with the images, on an "
-      "SLCAN adapter emulated on a pty linked at this path (a bench rig's can.device). It keeps "
-      "step at the initial frame rate; a driver that changes the cameras' rate leaves it behind");
+      "Also serve the simulated world's encoder DSP and pan/tilt unit (--source sim), in step with the "
+      "images, on an SLCAN adapter emulated on a pty linked at this path (a bench rig's can.device). They "
+      "keep step at the initial frame rate; a driver that changes the cameras' rate leaves them behind. "
+      "The unit takes position, velocity and stop commands (0x198) there and acknowledges them; the "
+      "images are rendered beforehand with the scripted --head-profile, so a commanded move changes the "
+      "angles the unit reports, not the images");
+  app.add_option("--head-profile", head_profile,
+                 "The simulated head's scripted profile, which the images are rendered with and which the "
+                 "pan/tilt unit on --dsp-pty reports until its first command: fixed (the unit reports 0, 0), "
+                 "sinusoid or steps. It repeats with the images' cycle, jumping back with them")
+      ->check(CLI::IsMember({"fixed", "sinusoid", "steps"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (!dsp_pty.empty() && source.kind != "sim") {
     spdlog::error("--dsp-pty serves the simulated world's DSP: it needs --source sim, not {}", source.kind);
     return 2;
   }
+  if (head_profile != "fixed" && source.kind != "sim") {
+    spdlog::error("--head-profile moves the simulated world's head: it needs --source sim, not {}",
+                  source.kind);
+    return 2;
+  }
+  source.head_profile = *ravon::mocks::sim::head_profile_from_name(head_profile);
 
   source.synthetic.rate_hz = rate_hz > 0 ? rate_hz : source.synthetic.rate_hz;
   auto library = load_library(source);
@@ -117,22 +138,44 @@ int main(int argc, char** argv) {
     return true;
   };
   std::unique_ptr<DspPtyServer> dsp;
+  std::unique_ptr<HeadPtyServer> head;
   if (!dsp_pty.empty()) {
     auto timeline = sim_dsp_timeline(source, library->frames().size());
     if (!timeline) {
       spdlog::error("simulated DSP: {}", timeline.error().message);
       return 1;
     }
-    const std::size_t samples = timeline->samples.size();
-    auto server =
-        DspPtyServer::start(std::move(*timeline), initial_frame_period_ns(*library, rate_hz), dsp_pty);
-    if (!server) {
-      spdlog::error("simulated DSP: {}", server.error().message);
+    auto unit = sim_served_head(source, library->frames().size());
+    if (!unit) {
+      spdlog::error("simulated pan/tilt unit: {}", unit.error().message);
       return 1;
     }
-    dsp = std::move(*server);
-    std::printf("serving the encoder DSP on an SLCAN adapter on %s, linked at %s: %zu samples per cycle\n",
-                dsp->slave_path().c_str(), dsp_pty.c_str(), samples);
+    auto adapter = ravon::mocks::can::SlcanPtyAdapter::create(std::filesystem::path(dsp_pty));
+    if (!adapter) {
+      spdlog::error("SLCAN adapter: {}", adapter.error().message);
+      return 1;
+    }
+    const std::shared_ptr<ravon::mocks::can::SlcanPtyAdapter> shared_adapter = std::move(*adapter);
+    const std::size_t samples = timeline->samples.size();
+    // As the cameras hold it: in whole microseconds.
+    const std::int64_t camera_period_ns = initial_frame_period_ns(*library, rate_hz) / 1000 * 1000;
+    const WallCycle cycle = WallCycle::of(timeline->cycle_ns, timeline->frame_period_ns, camera_period_ns);
+    auto dsp_server = DspPtyServer::start(std::move(*timeline), camera_period_ns, shared_adapter);
+    if (!dsp_server) {
+      spdlog::error("simulated DSP: {}", dsp_server.error().message);
+      return 1;
+    }
+    dsp = std::move(*dsp_server);
+    auto head_server = HeadPtyServer::start(std::move(*unit), cycle, shared_adapter);
+    if (!head_server) {
+      spdlog::error("simulated pan/tilt unit: {}", head_server.error().message);
+      return 1;
+    }
+    head = std::move(*head_server);
+    std::printf(
+        "serving the encoder DSP and the pan/tilt unit (head profile %s) on an SLCAN adapter on %s, "
+        "linked at %s: %zu DSP samples per cycle\n",
+        head_profile.c_str(), shared_adapter->slave_path().c_str(), dsp_pty.c_str(), samples);
   }
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     if (!start_camera(i)) return 1;
@@ -185,6 +228,18 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(statistics.sent),
                 static_cast<unsigned long long>(statistics.channel_closed),
                 static_cast<unsigned long long>(statistics.refused));
+  }
+  if (head) {
+    const HeadServerStatistics statistics = head->statistics();
+    std::printf(
+        "pan/tilt unit: %llu frames sent, %llu due while the channel was closed, %llu refused; %llu commands "
+        "taken, %llu command frames refused, %llu other frames from the host\n",
+        static_cast<unsigned long long>(statistics.sent),
+        static_cast<unsigned long long>(statistics.channel_closed),
+        static_cast<unsigned long long>(statistics.refused),
+        static_cast<unsigned long long>(statistics.head.commands),
+        static_cast<unsigned long long>(statistics.head.refused_frames),
+        static_cast<unsigned long long>(statistics.head.foreign_frames));
   }
   return 0;
 }

@@ -13,6 +13,7 @@ hal::Result<std::unique_ptr<mocks::sim::SimWorld>> create_sim_world(const Source
   auto scenario = mocks::sim::scenario_from_name(options.sim_scenario);
   if (!scenario) return tl::unexpected(scenario.error());
   config.scenario = *scenario;
+  config.head.profile = options.head_profile;
   return mocks::sim::SimWorld::create(config);
 }
 

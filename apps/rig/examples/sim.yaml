@@ -10,6 +10,8 @@ source:
   width: 640
   height: 480
   frame_rate_hz: 10
+  # The cameras on a panning pan/tilt unit instead of fixed ones (ravon-vo follows it):
+  # head: {profile: sinusoid, pan_amplitude_deg: 30, pan_frequency_hz: 0.2}
 
 # The simulated world has its own calibration and camera mounting: no calibration or extrinsics here.
 
@@ -28,6 +30,7 @@ wheels:
 time:
   camera_latency_ms: 4.0   # the simulated camera link's constant latency
   dsp_latency_ms: 1.5      # the simulated DSP link's constant latency
+  ptu_latency_ms: 1.0      # the simulated pan/tilt unit's
   pairing_wait_ms: 50
 
 vo:

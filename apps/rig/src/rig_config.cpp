@@ -94,6 +94,11 @@ void check_combination(YamlSection& top, RigConfig& rig) {
     top.error("head",
               "given together with extrinsics, which it replaces: the pan/tilt chain moves the "
               "cameras (its tilt_from_camera mounts them); remove extrinsics");
+  if (rig.vehicle_from_camera && rig.source.kind == SourceKind::kSim &&
+      rig.source.sim.head.profile != mocks::sim::HeadProfile::kFixed)
+    top.error("extrinsics",
+              "given, but source.head moves the simulated cameras on the world's pan/tilt chain; remove "
+              "extrinsics");
   const bool has_can = rig.can.backend != CanBackend::kNone;
   if (has_can && !rig.wheels)
     top.error("wheels", std::string("required with can.backend ") + to_string(rig.can.backend));
@@ -147,10 +152,12 @@ hal::Result<RigConfig> load_rig(const std::filesystem::path& file) {
 }
 
 hal::Status require_fixed_cameras(const RigConfig& rig, std::string_view program) {
-  if (!rig.head) return {};
+  const bool moving_sim =
+      rig.source.kind == SourceKind::kSim && rig.source.sim.head.profile != mocks::sim::HeadProfile::kFixed;
+  if (!rig.head && !moving_sim) return {};
   return hal::make_error(hal::ErrorCode::kConfig,
-                         "rig '" + rig.name + "': head: puts the cameras on a pan/tilt unit, which " +
-                             std::string(program) +
+                         "rig '" + rig.name + "': " + (rig.head ? "head:" : "source.head.profile") +
+                             " puts the cameras on a pan/tilt unit, which " + std::string(program) +
                              " does not follow yet; it would take the moving cameras for fixed ones. Mount "
                              "them fixed and give extrinsics: instead");
 }

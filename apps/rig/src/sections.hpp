@@ -9,12 +9,18 @@
 
 namespace ravon::rig::detail {
 
+inline constexpr EnumNames<mocks::sim::HeadProfile, 3> kHeadProfiles{
+    {{"fixed", mocks::sim::HeadProfile::kFixed},
+     {"sinusoid", mocks::sim::HeadProfile::kSinusoid},
+     {"steps", mocks::sim::HeadProfile::kSteps}}};
+
 inline constexpr EnumNames<drivers::can::SteeringMode, 3> kSteeringModes{
     {{"skid", drivers::can::SteeringMode::kSkidSteer},
      {"ackermann", drivers::can::SteeringMode::kAckermann},
      {"four_wheel", drivers::can::SteeringMode::kFourWheelSteering}}};
 
 void read_source(YamlSection section, const std::filesystem::path& base_dir, SourceConfig& source);
+void read_sim_head(YamlSection section, mocks::sim::HeadConfig& head);
 void read_cameras(YamlSection section, aravis::StereoRigConfig& cameras);
 void read_calibration(YamlSection section, const std::filesystem::path& base_dir,
                       CalibrationFile& calibration);

@@ -25,6 +25,7 @@ void read_sim(YamlSection& section, mocks::sim::SimConfig& sim) {
   read_positive(section, "frame_rate_hz", sim.rig.frame_rate_hz);
   sim.rig.cx = (sim.rig.width - 1) / 2.0;
   sim.rig.cy = (sim.rig.height - 1) / 2.0;
+  if (section.has("head")) read_sim_head(section.section("head"), sim.head);
   if (auto valid = mocks::sim::validate(sim); !valid) section.error(valid.error().message);
 }
 

@@ -36,6 +36,7 @@ void read_ntp(YamlSection section, timesync::ChronyMonitorConfig& ntp) {
 void read_time(YamlSection section, TimeConfig& time) {
   read_ms_as_ns(section, "camera_latency_ms", time.camera_clock.transport_latency_ns);
   read_ms_as_ns(section, "dsp_latency_ms", time.dsp_clock.transport_latency_ns);
+  read_ms_as_ns(section, "ptu_latency_ms", time.ptu_clock.transport_latency_ns);
   read_ms_as_ns(section, "pairing_wait_ms", time.pairing.max_wait_ns);
   std::int64_t poll_ns = time.pairing.poll_interval_ns;
   if (read_ms_as_ns(section, "pairing_poll_ms", poll_ns)) {
@@ -49,6 +50,8 @@ void read_time(YamlSection section, TimeConfig& time) {
     section.error("camera_latency_ms", valid.error().message);
   if (auto valid = timesync::validate(time.dsp_clock); !valid)
     section.error("dsp_latency_ms", valid.error().message);
+  if (auto valid = timesync::validate(time.ptu_clock); !valid)
+    section.error("ptu_latency_ms", valid.error().message);
   if (section.has("ntp")) {
     time.ntp.emplace();
     read_ntp(section.section("ntp"), *time.ntp);

@@ -11,7 +11,9 @@
 //  - kGap: a gap lies between the two frames (a silence, lost samples, a restarted node), or the history
 //    cannot interpolate at one of them;
 //  - kTooOld: the samples around the previous frame were evicted, or the nearest sample to a frame is
-//    further from it than max_sample_age_ns.
+//    further from it than max_sample_age_ns;
+//  - kNoHeadPose: cameras on a moving head whose pose at this frame or at the previous one is unknown
+//    (set by the caller, which looks the head up: HeadExtrinsics).
 // Any thread; no heap allocation per frame.
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -26,7 +28,7 @@
 
 namespace ravon::odometry_input {
 
-enum class NoPrior { kNone, kNoOdometry, kFirstFrame, kNotYet, kSilent, kGap, kTooOld };
+enum class NoPrior { kNone, kNoOdometry, kFirstFrame, kNotYet, kSilent, kGap, kTooOld, kNoHeadPose };
 const char* to_string(NoPrior reason);
 
 struct PriorConfig {
@@ -65,10 +67,18 @@ class PriorBuilder {
 
   // The prior from the frame at `previous` to the frame at `current` (system times).
   FramePrior build(std::optional<hal::SystemTime> previous, hal::SystemTime current) const;
+  // The same for cameras on a moving head: the rectified left camera's extrinsics at `previous` and at
+  // `current` (StereoOdometry::rectified_extrinsics of each frame's head pose) instead of the fixed ones.
+  FramePrior build(std::optional<hal::SystemTime> previous, hal::SystemTime current,
+                   const Eigen::Isometry3d& vehicle_from_camera_before,
+                   const Eigen::Isometry3d& vehicle_from_camera_now) const;
 
   const PriorConfig& config() const { return config_; }
 
  private:
+  // The delta alone (prior.prior unset), or why there is none.
+  FramePrior delta(std::optional<hal::SystemTime> previous, hal::SystemTime current) const;
+
   const OdometryFeed* feed_ = nullptr;
   const timesync::OdometryHistory* history_ = nullptr;
   Eigen::Isometry3d vehicle_from_camera_;

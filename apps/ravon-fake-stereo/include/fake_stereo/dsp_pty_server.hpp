@@ -1,14 +1,15 @@
 #pragma once
 // The bench's encoder DSP, in step with the fake cameras: its CAN frames on an SLCAN adapter emulated on a
-// pty, each sample sent when its offset in the cycle comes round on the same wall clock (CLOCK_REALTIME,
-// as Aravis's fake camera's frame boundaries) by which the cameras pick the frame they send.
+// pty, each sample sent when its offset in the cycle comes round on the same wall clock (fake_stereo/
+// wall_cycle.hpp) by which the cameras pick the frame they send.
 #include <atomic>
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 #include <thread>
 
+#include "fake_stereo/adapter_sender.hpp"
 #include "fake_stereo/dsp_timeline.hpp"
+#include "fake_stereo/wall_cycle.hpp"
 #include "mocks/can/slcan_pty_adapter.hpp"
 
 namespace ravon::fake_stereo {
@@ -21,25 +22,25 @@ struct DspServerStatistics {
 
 class DspPtyServer {
  public:
-  // `camera_period_ns`: the cameras' frame period on the wall clock (it scales the source's time).
-  static hal::Result<std::unique_ptr<DspPtyServer>> start(DspTimeline timeline, std::int64_t camera_period_ns,
-                                                          const std::filesystem::path& link);
+  // `camera_period_ns`: the cameras' frame period on the wall clock (it scales the source's time). The
+  // adapter may be shared with the other servers of the same bus (the pan/tilt unit's).
+  static hal::Result<std::unique_ptr<DspPtyServer>> start(
+      DspTimeline timeline, std::int64_t camera_period_ns,
+      std::shared_ptr<mocks::can::SlcanPtyAdapter> adapter);
   ~DspPtyServer();
   DspPtyServer(const DspPtyServer&) = delete;
   DspPtyServer& operator=(const DspPtyServer&) = delete;
 
-  const std::string& slave_path() const { return adapter_->slave_path(); }
   DspServerStatistics statistics() const;
 
  private:
-  DspPtyServer(DspTimeline timeline, std::int64_t camera_period_ns,
-               std::unique_ptr<mocks::can::SlcanPtyAdapter> adapter);
+  DspPtyServer(DspTimeline timeline, WallCycle cycle, std::shared_ptr<mocks::can::SlcanPtyAdapter> adapter);
   void serve(const std::stop_token& stop);
 
   DspTimeline timeline_;
-  std::int64_t camera_period_ns_;
-  std::unique_ptr<mocks::can::SlcanPtyAdapter> adapter_;
-  std::atomic<std::uint64_t> sent_{0}, channel_closed_{0}, refused_{0};
+  WallCycle cycle_;
+  std::shared_ptr<mocks::can::SlcanPtyAdapter> adapter_;
+  AdapterCounters counters_;
   std::jthread thread_;
 };
 

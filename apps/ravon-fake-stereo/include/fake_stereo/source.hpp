@@ -14,6 +14,8 @@ struct SourceOptions {
   std::string path;                // dataset or recording folder
   std::string sim_scenario = "track20";
   std::uint64_t sim_seed = 1;
+  // The simulated head's scripted profile: the images are rendered with it (SimConfig::head.profile).
+  mocks::sim::HeadProfile head_profile = mocks::sim::HeadProfile::kFixed;
   std::size_t first_frame = 0;
   std::size_t max_frames = 200;
   SyntheticOptions synthetic;
@@ -21,7 +23,7 @@ struct SourceOptions {
 
 hal::Result<FrameLibrary> load_library(const SourceOptions& options);
 
-// The simulated world of options.sim_scenario and options.sim_seed.
+// The simulated world of options.sim_scenario, options.sim_seed and options.head_profile.
 hal::Result<std::unique_ptr<mocks::sim::SimWorld>> create_sim_world(const SourceOptions& options);
 
 }  // namespace ravon::fake_stereo

@@ -64,6 +64,7 @@ struct CanConfig {
 struct TimeConfig {
   timesync::ClockMapperConfig camera_clock;  // transport_latency_ns from camera_latency_ms
   timesync::ClockMapperConfig dsp_clock;     // transport_latency_ns from dsp_latency_ms
+  timesync::ClockMapperConfig ptu_clock;     // the pan/tilt unit's; transport_latency_ns from ptu_latency_ms
   timesync::FramePairerConfig pairing;       // max_wait_ns from pairing_wait_ms
   // Absent: no chrony check (one computer, or the simulation).
   std::optional<timesync::ChronyMonitorConfig> ntp;
@@ -111,7 +112,8 @@ struct RigConfig {
   // z up). Absent: the calibration's body_from_left, or the head's chain.
   std::optional<hal::RigidTransform> vehicle_from_camera;
   // The cameras on a pan/tilt unit: vehicle_from_camera follows the joint angles (timesync::HeadPoseHistory,
-  // timesync::vehicle_from_camera), so the fixed one above is absent. Absent: fixed cameras.
+  // timesync::vehicle_from_camera), so the fixed one above is absent. Absent: fixed cameras, or, with
+  // source sim and a moving source.sim.head, the simulated world's own chain (as its calibration is).
   std::optional<hal::PanTiltChain> head;
   TimeConfig time;
   vo::OdometryParams vo;
@@ -132,8 +134,8 @@ hal::Result<RigConfig> load_rig(const std::filesystem::path& file);
 hal::Result<RigConfig> parse_rig(std::string_view text, std::string file_name,
                                  std::filesystem::path base_dir);
 
-// kConfig for a rig whose cameras sit on a pan/tilt head (`head:`), which `program` cannot follow yet:
-// it would take the moving cameras for fixed ones.
+// kConfig for a rig whose cameras sit on a pan/tilt head (`head:`, or a simulated world whose head moves),
+// which `program` cannot follow yet: it would take the moving cameras for fixed ones. ravon-vo follows it.
 hal::Status require_fixed_cameras(const RigConfig& rig, std::string_view program);
 
 }  // namespace ravon::rig

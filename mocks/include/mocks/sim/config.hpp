@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "hal/result.hpp"
+#include "mocks/sim/head.hpp"
 
 namespace ravon::mocks::sim {
 
@@ -96,6 +97,7 @@ struct SimConfig {
   CameraClockConfig camera_clock;
   WheelConfig wheels;
   SceneConfig scene;
+  HeadConfig head;  // the cameras on a pan/tilt unit; kFixed: the fixed camera of `rig`
 };
 
 // Checks every value; the error names the offending key (e.g. "rig.fx") and what is wrong.

@@ -22,6 +22,7 @@
 #include "mocks/sim/clocks.hpp"
 #include "mocks/sim/config.hpp"
 #include "mocks/sim/disturber.hpp"
+#include "mocks/sim/head.hpp"
 #include "mocks/sim/terrain.hpp"
 #include "mocks/sim/trajectory.hpp"
 #include "mocks/sim/wheels.hpp"
@@ -37,6 +38,9 @@ struct GroundTruthFrame {
   Eigen::Isometry3d world_from_vehicle = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_from_left = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_from_right = Eigen::Isometry3d::Identity();
+  // The left camera on the vehicle at the exposure's middle: the head's pose (fixed: vehicle_from_left()).
+  Eigen::Isometry3d vehicle_from_left = Eigen::Isometry3d::Identity();
+  JointAngles head;                        // the head's true joint angles then
   std::vector<DisturberState> disturbers;  // disturbers[k - 1] has id k
   cv::Mat depth_m;                         // CV_32F, height x width
   cv::Mat object_id;                       // CV_8U, height x width
@@ -64,7 +68,13 @@ class SimWorld {
   // distortion model and rectified = false (rectifying with R = I, P = K gives the pinhole view back).
   // right_from_left = (R = I, t = (-baseline, 0, 0)); body_from_left = vehicle_from_left.
   const hal::StereoCalibration& calibration() const { return calibration_; }
+  // The fixed camera; with a moving head (config().head.profile != kFixed), its pose at pan = tilt = 0.
   const Eigen::Isometry3d& vehicle_from_left() const { return vehicle_from_left_; }
+  // The pan/tilt unit: its chain (sim_head_chain) and its true motion and reports over the drive.
+  const hal::PanTiltChain& head_chain() const { return head_chain_; }
+  const HeadSimulator& head() const { return head_; }
+  // The left camera on the vehicle at true time t (the head's true pose then).
+  Eigen::Isometry3d vehicle_from_left_at(std::int64_t true_ns) const;
   const Terrain& terrain() const { return terrain_; }
   const Trajectory& trajectory() const { return trajectory_; }
   const WheelSimulator& wheels() const { return wheels_; }
@@ -98,6 +108,8 @@ class SimWorld {
   Terrain terrain_;
   Trajectory trajectory_;
   WheelSimulator wheels_;
+  hal::PanTiltChain head_chain_;
+  HeadSimulator head_;
   DeviceClock camera_clock_;
   hal::StereoCalibration calibration_;
   Eigen::Isometry3d vehicle_from_left_ = Eigen::Isometry3d::Identity();

@@ -26,6 +26,9 @@ enum class Stream : std::uint64_t {
   kWheelNoise,
   kWheelJitter,
   kDisturbers,
+  kHeadNoise,
+  kHeadJitter,
+  kHeadSteps,
 };
 
 constexpr std::uint64_t stream_seed(std::uint64_t seed, Stream stream, std::uint64_t index = 0) {

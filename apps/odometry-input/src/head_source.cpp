@@ -1,0 +1,57 @@
+#include "odometry_input/head_source.hpp"
+
+#include "mocks/can/ptu_emitter.hpp"
+
+namespace ravon::odometry_input {
+
+hal::Result<std::unique_ptr<HeadSource>> HeadSource::create(std::unique_ptr<hal::CanBus> bus,
+                                                            const timesync::ClockMapperConfig& clock,
+                                                            const drivers::can::PtuDecoderConfig& decoder) {
+  auto mapper = timesync::ClockMapper::create(clock);
+  if (!mapper) return tl::unexpected(mapper.error());
+  if (auto started = bus->start(); !started) return tl::unexpected(started.error());
+  return std::unique_ptr<HeadSource>(new HeadSource(std::move(bus), decoder, std::move(*mapper)));
+}
+
+HeadSource::~HeadSource() {
+  bus_->stop();
+}
+
+hal::Result<hal::HeadJointSample> HeadSource::next(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0)
+      return hal::make_error(hal::ErrorCode::kTimeout, "no complete pan/tilt unit sample in time");
+    auto frame = bus_->receive(left);
+    if (!frame) return tl::unexpected(frame.error());
+    // Refused and foreign frames are counted in the decoder's statistics.
+    const drivers::can::PtuDecodeResult decoded = decoder_.push(*frame);
+    if (!decoded.sample) continue;
+    hal::HeadJointSample sample = *decoded.sample;
+    auto mapped = mapper_.stamp(sample.stamps);
+    if (!mapped) return tl::unexpected(mapped.error());
+    last_mapped_ = *mapped;
+    return sample;
+  }
+}
+
+drivers::dds::TimeHealth HeadSource::time_health(hal::SystemTime now) const {
+  const timesync::ClockMapperStatistics& s = mapper_.statistics();
+  return {now,        "ptu",    mapper_.ready(), last_mapped_.error_bound_ns, last_mapped_.epoch, s.samples,
+          s.outliers, s.resets, s.clock_steps};
+}
+
+hal::Result<std::unique_ptr<HeadSource>> sim_ptu_source(std::span<const hal::HeadJointSample> samples,
+                                                        const timesync::ClockMapperConfig& clock,
+                                                        std::uint32_t bitrate) {
+  constexpr std::size_t kFramesPerSample = 2;
+  auto bus = std::make_unique<mocks::can::ScriptedCanBus>(kFramesPerSample * samples.size() + 1);
+  mocks::can::PtuEmitter emitter(*bus, bitrate);
+  for (const hal::HeadJointSample& sample : samples) emitter.emit(sample);
+  bus->finish();
+  return HeadSource::create(std::move(bus), clock);
+}
+
+}  // namespace ravon::odometry_input

@@ -1,0 +1,161 @@
+// ravon-vo with its cameras on a moving pan/tilt head (issue 23): the simulated world's unit through its CAN
+// frames into the head feed, each frame's extrinsics at its exposure's mid-time, against the same drive with
+// the head fixed; and the head's columns in frames.csv.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "frame_log.hpp"
+#include "pipeline/stop_signal.hpp"
+#include "pipeline_run.hpp"
+#include "pose_collector.hpp"
+#include "rig/rig_config.hpp"
+#include "rig_setup.hpp"
+
+namespace ravon::apps {
+namespace {
+
+using testing::PoseCollector;
+
+// The example sim rig (apps/rig/examples/sim.yaml) at a quarter of the pixels, with `head` under source.
+std::string sim_rig_text(const std::string& head) {
+  return "name: sim-head\n"
+         "source:\n"
+         "  kind: sim\n"
+         "  scenario: track20\n"
+         "  seed: 1\n"
+         "  coverage: 0\n"
+         "  width: 320\n"
+         "  height: 240\n"
+         "  frame_rate_hz: 10\n" +
+         head +
+         "can: {backend: mock}\n"
+         "wheels: {mode: four_wheel, wheel_radius_m: 0.32, ticks_per_revolution: 2048, wheelbase_m: 1.6, "
+         "track_m: 1.2}\n"
+         "time: {camera_latency_ms: 4.0, dsp_latency_ms: 1.5, ptu_latency_ms: 1.0, pairing_wait_ms: 50}\n"
+         "vo: {ransac: {hypotheses: 256, seed: 42}}\n";
+}
+
+rig::RigConfig rig_of(const std::string& head) {
+  auto rig = rig::parse_rig(sim_rig_text(head), "sim-head.yaml", std::filesystem::temp_directory_path());
+  EXPECT_TRUE(rig) << rig.error().message;
+  if (!rig) return {};
+  // The pipeline tests' small world: the field of view of the full-size one.
+  rig->source.sim.rig.fx = rig->source.sim.rig.fy = 250;
+  return *rig;
+}
+
+struct Drive {
+  std::vector<PoseRecord> records;
+  RunSummary summary;
+  double drift = 0;     // end-point error of the vehicle pose over the distance driven
+  double distance = 0;  // along the true path, m
+};
+
+// `ignore_head`: the control, which takes the moving cameras for fixed ones at zero angles.
+Drive drive(const rig::RigConfig& rig, odometry_input::HeadTiming timing, bool ignore_head = false) {
+  pipeline::clear_stop_request();
+  Drive d;
+  auto setup = open_rig(rig, std::nullopt, timing);
+  EXPECT_TRUE(setup) << setup.error().message;
+  if (!setup) return d;
+  if (ignore_head) setup->options.head = nullptr;
+  PoseCollector sink;
+  auto result = run_pipeline(*setup->frames, &*setup->priors, setup->feed.get(), setup->options, sink);
+  EXPECT_TRUE(result) << result.error().message;
+  if (!result) return d;
+  d.summary = *result;
+  d.records = std::move(sink.records);
+  if (d.records.size() < 2 || !d.records.front().truth) return d;
+  const Eigen::Isometry3d origin = d.records.front().truth->inverse();
+  for (std::size_t i = 1; i < d.records.size(); ++i) {
+    d.distance += (d.records[i].truth->translation() - d.records[i - 1].truth->translation()).norm();
+  }
+  const Eigen::Isometry3d truth = origin * *d.records.back().truth;
+  d.drift = (d.records.back().vehicle_pose.translation() - truth.translation()).norm() / d.distance;
+  return d;
+}
+
+TEST(RavonVoMovingHead, FollowsAPanningHeadAsCloseAsAFixedOne) {
+  const rig::RigConfig fixed_rig = rig_of("");
+  const rig::RigConfig moving_rig =
+      rig_of("  head: {profile: sinusoid, pan_amplitude_deg: 30, pan_frequency_hz: 0.2}\n");
+  ASSERT_FALSE(fixed_rig.head) << "the world's own chain, as its calibration, comes with the source";
+
+  const Drive fixed = drive(fixed_rig, odometry_input::HeadTiming::kInterpolate);
+  const Drive moving = drive(moving_rig, odometry_input::HeadTiming::kInterpolate);
+  const Drive naive = drive(moving_rig, odometry_input::HeadTiming::kLastBefore);
+  const Drive ignored = drive(moving_rig, odometry_input::HeadTiming::kInterpolate, true);
+  ASSERT_GT(fixed.records.size(), 150u);
+  ASSERT_EQ(moving.records.size(), fixed.records.size());
+  ASSERT_EQ(naive.records.size(), fixed.records.size());
+
+  for (const PoseRecord& r : fixed.records) EXPECT_FALSE(r.head) << "fixed cameras: no head";
+  double max_pan = 0;
+  // The drive's last frame may lie past the last sample of both the DSP and the unit (they end with the
+  // drive): vision only there, with the fixed head as with the moving one.
+  const std::size_t last = moving.records.size() - 1;
+  for (const PoseRecord& r : moving.records) {
+    ASSERT_TRUE(r.head) << r.index;
+    if (r.index == 0) continue;
+    const bool at_end = r.index == last && r.odometry.reason == odometry_input::NoPrior::kNotYet;
+    EXPECT_EQ(r.head->status, at_end ? timesync::LookupStatus::kNotYet : timesync::LookupStatus::kPose)
+        << "frame " << r.index;
+    EXPECT_NE(r.odometry.reason, odometry_input::NoPrior::kNoHeadPose) << "frame " << r.index;
+    max_pan = std::max(max_pan, std::abs(r.head->pan_rad));
+  }
+  EXPECT_GT(max_pan, 25 * mocks::sim::kRadPerDeg) << "the head swings +-30 degrees";
+  EXPECT_LE(fixed.summary.vision_only, 1u);
+  EXPECT_EQ(moving.summary.vision_only, fixed.summary.vision_only);
+  EXPECT_EQ(fixed.summary.vo_failures, 0u);
+  EXPECT_EQ(moving.summary.vo_failures, 0u);
+  std::printf(
+      "track20 320x240, 0 %% disturbers: drift fixed head %.3f %%, panning +-30 deg at 0.2 Hz %.3f %% "
+      "(interpolated), %.3f %% (last sample before), %.3f %% (head ignored), over %.1f m\n",
+      100 * fixed.drift, 100 * moving.drift, 100 * naive.drift, 100 * ignored.drift, fixed.distance);
+  EXPECT_LT(fixed.drift, 0.03);
+  EXPECT_LT(moving.drift, 1.5 * fixed.drift + 0.005) << "the issue's bar is 1.5 times the fixed head's";
+  EXPECT_GT(ignored.drift, 3 * moving.drift) << "the control: the head's motion taken for the vehicle's";
+}
+
+TEST(RavonVoMovingHead, FramesCsvGivesTheHeadsStatusAndAngles) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "ravon_vo_head_frames.csv";
+  auto log = FrameLog::open(file);
+  ASSERT_TRUE(log) << log.error().message;
+  PoseRecord fixed;
+  log->write(fixed);
+  PoseRecord moving;
+  moving.index = 1;
+  moving.head.emplace();
+  moving.head->status = timesync::LookupStatus::kPose;
+  moving.head->pan_rad = 12.5 * mocks::sim::kRadPerDeg;
+  moving.head->tilt_rad = -3.25 * mocks::sim::kRadPerDeg;
+  log->write(moving);
+  PoseRecord late = moving;
+  late.index = 2;
+  late.head->status = timesync::LookupStatus::kNotYet;
+  late.odometry.reason = odometry_input::NoPrior::kNoHeadPose;
+  log->write(late);
+  ASSERT_TRUE(log->close());
+
+  std::ifstream in(file);
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_TRUE(header.ends_with(",receive_to_pose_ms,head,pan_deg,tilt_deg")) << header;
+  std::vector<std::string> rows;
+  while (std::getline(in, row)) rows.push_back(row);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_TRUE(rows[0].ends_with(",\"fixed\",,")) << rows[0];
+  EXPECT_TRUE(rows[1].ends_with(",\"pose\",12.5000,-3.2500")) << rows[1];
+  EXPECT_TRUE(rows[2].ends_with(",\"not yet\",12.5000,-3.2500")) << rows[2];
+  EXPECT_NE(rows[2].find("\"head pose unknown\""), std::string::npos) << rows[2];
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace ravon::apps
