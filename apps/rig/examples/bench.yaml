@@ -40,6 +40,12 @@ extrinsics:
     roll_deg: 0
     pitch_deg: 5.729578     # positive looks down
     yaw_deg: 0
+# With the cameras on the simulated pan/tilt unit (ravon-fake-stereo ... --head-profile sinusoid), its frames
+# on the same adapter, give its chain instead of the extrinsics above (and time.ptu_latency_ms: 1.0):
+# head:
+#   vehicle_from_base: {translation_m: [0.5, 0, 1.38]}
+#   pan_from_tilt_joint: {translation_m: [0, 0, 0.12]}
+#   tilt_from_camera: {translation_m: [0, 0.15, 0], pitch_deg: 5.729578}
 
 can:
   backend: slcan
