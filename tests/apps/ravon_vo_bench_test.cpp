@@ -182,11 +182,13 @@ void run_bench(const FakeRigAddresses& rig, mocks::sim::HeadProfile profile) {
       head_profile.c_str(), best_length, index[best_from], index[best_from + best_length - 1], skipped,
       m.path_length_m, m.end_drift_percent, m.mean_deviation_m, m.ate_rmse_m, odometry_frames,
       distrusted_frames, head_frames, worst_pan_deg);
-  // A panning head drifts about twice as far as a fixed one (the simulator's sweep shows why).
-  EXPECT_LE(m.end_drift_percent, moving ? 1.0 : 0.5);
-  // Within 15 ms at the swing's 38 degrees/s; a frame out of step would be 3.8 degrees.
-  EXPECT_LT(worst_pan_deg, 0.5);
-  EXPECT_LE(m.mean_deviation_m, 0.05);
+  // A panning head drifts about twice as far as a fixed one (the simulator's sweep shows why), and more on a
+  // loaded machine: the head's pose at the first scored frame orients the whole stretch, and 1 degree there
+  // (which a busy 2-core VM has produced) is 1.8 % over 13 m. A frame out of step gives 6 %.
+  EXPECT_LE(m.end_drift_percent, moving ? 2.5 : 0.5);
+  // Within 50 ms at the swing's 38 degrees/s (0.11 degree on a quiet machine); a frame out of step is 3.8.
+  EXPECT_LT(worst_pan_deg, 2.0);
+  EXPECT_LE(m.mean_deviation_m, moving ? 0.2 : 0.05);
   // The DSP is in step with the cameras: the frames have the odometry, and it agrees with the images.
   EXPECT_GE(odometry_frames, (best_length - 1) * 9 / 10);
   EXPECT_LE(distrusted_frames, (best_length - 1) / 10);
