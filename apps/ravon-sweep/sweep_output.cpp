@@ -127,17 +127,17 @@ hal::Status write_frame_log(const std::string& path, const std::vector<CellResul
   if (!file) return tl::unexpected(hal::Error{hal::ErrorCode::kIo, "cannot open " + path + " for writing"});
   file << "scenario,seed,coverage_target,mode,frame,ok,new_keyframe,distrusted,overruled,inliers,truly_wrong_"
           "inliers,step_translation_error_mm,step_rotation_error_deg,prior_translation_error_mm,prior_"
-          "rotation_error_deg,gate_consistent,gate_wrong,gate_refined,estimator\n";
+          "rotation_error_deg,gate_consistent,gate_wrong,gate_refined,estimator,disparity_offset_px\n";
   for (const CellResult& c : cells) {
     for (const FrameRow& f : c.frame_log) {
       char buffer[384];
-      std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%s,%s,%d,%d,%d,%s",
+      std::snprintf(buffer, sizeof buffer, "%s,%llu,%.2f,%s,%zu,%d,%d,%d,%d,%d,%d,%s,%s,%d,%d,%d,%s,%.4f",
                     mocks::sim::to_string(c.options.scenario),
                     static_cast<unsigned long long>(c.options.seed), c.options.coverage, to_string(f.mode),
                     f.frame, f.ok, f.new_keyframe, f.distrusted, f.overruled, f.inliers,
                     f.truly_wrong_inliers, eval::motion_error_fields(f.step).c_str(),
                     eval::motion_error_fields(f.prior).c_str(), f.consistent, f.wrong, f.refined,
-                    vo::to_string(c.options.estimator));
+                    vo::to_string(c.options.estimator), f.disparity_offset_px);
       file << buffer << '\n';
     }
   }

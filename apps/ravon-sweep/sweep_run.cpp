@@ -276,6 +276,7 @@ hal::Result<CellResult> run_cell(const RunOptions& options) {
         row.distrusted = report.prior_distrusted;
         row.overruled = report.filter_overruled;
         row.inliers = report.inliers;
+        row.disparity_offset_px = report.disparity_offset_px;
         row.truly_wrong_inliers = truly_wrong_inliers(mode, t, pinhole);
         row.step = eval::motion_error(delta, true_delta);
         if (filtered && prior) row.prior = eval::motion_error(prior->camera_delta, true_delta);

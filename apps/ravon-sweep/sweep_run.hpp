@@ -76,6 +76,7 @@ struct FrameRow {
   bool distrusted = false;
   bool overruled = false;
   int inliers = 0;
+  double disparity_offset_px = 0;  // the offset the estimator held after this step
   // Inliers of the vision estimate that moved on their own (issue 9's wrong flow); where the gate overruled
   // the estimate, the pose did not use them.
   int truly_wrong_inliers = 0;

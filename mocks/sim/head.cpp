@@ -38,15 +38,18 @@ const char* to_string(HeadProfile profile) {
       return "sinusoid";
     case HeadProfile::kSteps:
       return "steps";
+    case HeadProfile::kHeld:
+      return "held";
   }
   return "unknown";
 }
 
 hal::Result<HeadProfile> head_profile_from_name(std::string_view name) {
-  for (HeadProfile profile : {HeadProfile::kFixed, HeadProfile::kSinusoid, HeadProfile::kSteps})
+  for (HeadProfile profile :
+       {HeadProfile::kFixed, HeadProfile::kSinusoid, HeadProfile::kSteps, HeadProfile::kHeld})
     if (name == to_string(profile)) return profile;
   return hal::make_error(hal::ErrorCode::kConfig, "sim config: head profile '" + std::string(name) +
-                                                      "' is unknown (choose fixed, sinusoid or steps)");
+                                                      "' is unknown (choose fixed, sinusoid, steps or held)");
 }
 
 hal::PanTiltChain sim_head_chain(const RigConfig& rig, const HeadConfig& head) {
@@ -76,6 +79,10 @@ JointAngles HeadMotion::scripted(std::int64_t true_ns) const {
   JointAngles angles;
   switch (config_.profile) {
     case HeadProfile::kFixed:
+      break;
+    case HeadProfile::kHeld:
+      angles.pan_rad = config_.pan_amplitude_rad;
+      angles.tilt_rad = config_.tilt_amplitude_rad;
       break;
     case HeadProfile::kSinusoid: {
       const double wp = 2 * std::numbers::pi * config_.pan_frequency_hz;

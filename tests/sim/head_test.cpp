@@ -69,6 +69,24 @@ TEST(SimHead, StepsMoveAtTheUnitsRateToTargetsWithinTheAmplitudeAndHoldThem) {
   EXPECT_GT(fastest_rate(motion, 30 * period / 10), config.max_rate_rad_s * 0.99);
 }
 
+TEST(SimHead, HeldStaysAtItsAmplitudesTheWholeDrive) {
+  HeadConfig config;
+  config.profile = HeadProfile::kHeld;
+  config.pan_amplitude_rad = -30 * kRadPerDeg;
+  config.tilt_amplitude_rad = 5 * kRadPerDeg;
+  EXPECT_FALSE(validate(config)) << "amplitudes are magnitudes";
+  config.pan_amplitude_rad = 30 * kRadPerDeg;
+  ASSERT_TRUE(validate(config));
+  const HeadMotion motion(2, config);
+  for (std::int64_t t = -1'000 * kMs; t < 20'000 * kMs; t += 250 * kMs) {
+    const JointAngles a = motion.at(t);
+    EXPECT_EQ(a.pan_rad, config.pan_amplitude_rad);
+    EXPECT_EQ(a.tilt_rad, config.tilt_amplitude_rad);
+    EXPECT_EQ(a.pan_rate_rad_s, 0);
+  }
+  EXPECT_EQ(*head_profile_from_name("held"), HeadProfile::kHeld);
+}
+
 TEST(SimHead, CommandsMoveTheHeadAtItsRateWithinItsLimits) {
   HeadConfig config;  // fixed until commanded
   HeadMotion motion(1, config);

@@ -91,8 +91,9 @@ int main(int argc, char** argv) {
   app.add_option("--head-profile", head_profile,
                  "The simulated head's scripted profile, which the images are rendered with and which the "
                  "pan/tilt unit on --dsp-pty reports until its first command: fixed (the unit reports 0, 0), "
-                 "sinusoid or steps. It repeats with the images' cycle, jumping back with them")
-      ->check(CLI::IsMember({"fixed", "sinusoid", "steps"}))
+                 "sinusoid, steps or held (at 30 degrees of pan all along). It repeats with the images' "
+                 "cycle, jumping back with them")
+      ->check(CLI::IsMember({"fixed", "sinusoid", "steps", "held"}))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (!dsp_pty.empty() && source.kind != "sim") {

@@ -9,10 +9,11 @@
 
 namespace ravon::rig::detail {
 
-inline constexpr EnumNames<mocks::sim::HeadProfile, 3> kHeadProfiles{
+inline constexpr EnumNames<mocks::sim::HeadProfile, 4> kHeadProfiles{
     {{"fixed", mocks::sim::HeadProfile::kFixed},
      {"sinusoid", mocks::sim::HeadProfile::kSinusoid},
-     {"steps", mocks::sim::HeadProfile::kSteps}}};
+     {"steps", mocks::sim::HeadProfile::kSteps},
+     {"held", mocks::sim::HeadProfile::kHeld}}};
 
 inline constexpr EnumNames<drivers::can::SteeringMode, 3> kSteeringModes{
     {{"skid", drivers::can::SteeringMode::kSkidSteer},

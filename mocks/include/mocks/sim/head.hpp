@@ -28,10 +28,11 @@ struct RigConfig;
 
 // kFixed: the head stays at 0, 0. kSinusoid: pan and tilt swing about 0 with their amplitudes and
 // frequencies. kSteps: every step_period_s the head moves to a new target (seeded, within the
-// amplitudes) at max_rate, and holds it.
-enum class HeadProfile { kFixed, kSinusoid, kSteps };
+// amplitudes) at max_rate, and holds it. kHeld: the head stays at its pan and tilt amplitudes, pointed to
+// one side for the whole drive (the control that tells looking sideways from moving).
+enum class HeadProfile { kFixed, kSinusoid, kSteps, kHeld };
 const char* to_string(HeadProfile profile);
-hal::Result<HeadProfile> head_profile_from_name(std::string_view name);  // "fixed", "sinusoid", "steps"
+hal::Result<HeadProfile> head_profile_from_name(std::string_view name);  // "fixed", "sinusoid", ...
 
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
