@@ -149,6 +149,9 @@ void run_bench(const FakeRigAddresses& rig, mocks::sim::HeadProfile profile) {
     if (to - from > best_length) best_from = from, best_length = to - from;
     from = to;
   }
+  // On a moving head, not from the first two frames of a repetition either (see the pan check below): the
+  // anchor's head pose orients the whole stretch.
+  while (moving && best_length > 0 && index[best_from] < 2) ++best_from, --best_length;
   ASSERT_GE(best_length, 60u) << "too few consecutive frames to score (" << camera_lost_rows
                               << " rows reported the cameras lost)";
   eval::Trajectory est, truth;
