@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
                  "the cameras on the simulated pan/tilt unit: fixed, sinusoid (pan +-amplitude at the "
                  "frequency), steps (a new seeded target every 3 s at 60 deg/s), held (at the pan and tilt "
                  "amplitudes for the whole drive: the control for looking sideways without moving)")
-      ->check(CLI::IsMember({"fixed", "sinusoid", "steps", "held"}))
+      ->check(CLI::IsMember(ravon::mocks::sim::head_profile_names()))
       ->capture_default_str();
   double head_pan_deg = 30, head_tilt_deg = 0, head_frequency_hz = 0.2;
   app.add_option("--head-pan-deg", head_pan_deg, "the head's pan amplitude, degrees")->capture_default_str();

@@ -45,11 +45,16 @@ const char* to_string(HeadProfile profile) {
 }
 
 hal::Result<HeadProfile> head_profile_from_name(std::string_view name) {
-  for (HeadProfile profile :
-       {HeadProfile::kFixed, HeadProfile::kSinusoid, HeadProfile::kSteps, HeadProfile::kHeld})
+  for (HeadProfile profile : kAllHeadProfiles)
     if (name == to_string(profile)) return profile;
   return hal::make_error(hal::ErrorCode::kConfig, "sim config: head profile '" + std::string(name) +
                                                       "' is unknown (choose fixed, sinusoid, steps or held)");
+}
+
+std::vector<std::string> head_profile_names() {
+  std::vector<std::string> names;
+  for (HeadProfile profile : kAllHeadProfiles) names.emplace_back(to_string(profile));
+  return names;
 }
 
 hal::PanTiltChain sim_head_chain(const RigConfig& rig, const HeadConfig& head) {

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
                  "pan/tilt unit on --dsp-pty reports until its first command: fixed (the unit reports 0, 0), "
                  "sinusoid, steps or held (at 30 degrees of pan all along). It repeats with the images' "
                  "cycle, jumping back with them")
-      ->check(CLI::IsMember({"fixed", "sinusoid", "steps", "held"}))
+      ->check(CLI::IsMember(ravon::mocks::sim::head_profile_names()))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (!dsp_pty.empty() && source.kind != "sim") {

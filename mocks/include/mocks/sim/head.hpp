@@ -10,9 +10,11 @@
 //  - HeadSimulator: the scripted profile's reports over a whole drive, as WheelSimulator has the DSP's.
 //  - sim_head_chain: the unit's kinematic chain on the simulated vehicle; at pan = tilt = 0 its camera is
 //    exactly the fixed camera of RigConfig.
+#include <array>
 #include <cstdint>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -31,8 +33,11 @@ struct RigConfig;
 // amplitudes) at max_rate, and holds it. kHeld: the head stays at its pan and tilt amplitudes, pointed to
 // one side for the whole drive (the control that tells looking sideways from moving).
 enum class HeadProfile { kFixed, kSinusoid, kSteps, kHeld };
+inline constexpr std::array kAllHeadProfiles{HeadProfile::kFixed, HeadProfile::kSinusoid, HeadProfile::kSteps,
+                                             HeadProfile::kHeld};
 const char* to_string(HeadProfile profile);
 hal::Result<HeadProfile> head_profile_from_name(std::string_view name);  // "fixed", "sinusoid", ...
+std::vector<std::string> head_profile_names();                           // for a command line's choices
 
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
