@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numbers>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <thread>
@@ -29,8 +30,15 @@ using pipeline::Overflow;
 
 // Stamps written closer than this would print alike in frames.csv (microseconds).
 constexpr std::int64_t kStampResolutionNs = 1'000;
+constexpr double kRadPerDeg = std::numbers::pi / 180;
 // Finite sources wait this long for the odometry that covers a frame.
 constexpr std::chrono::milliseconds kFiniteOdometryWait{5000};
+
+// A frame stamped again, once the camera clock's mapping was ready (Item::previous, Item::start).
+struct Restamp {
+  std::uint64_t index = 0;  // Item::index
+  std::int64_t t_ns = 0;
+};
 
 // One frame (or camera-gap placeholder) on its way through the stages.
 struct Item {
@@ -41,6 +49,12 @@ struct Item {
   std::int64_t t_ns = 0;                  // after the time stage: the exposure on system time
   bool clock_step = false;                // the camera clock's mapping epoch began with a system clock step
   std::uint32_t epoch = 0;
+  // While the camera clock's mapping is not ready: the frame before this one, stamped again by the mapping
+  // as it now stands (the prior between the two is built on these stamps).
+  std::optional<Restamp> previous;
+  // On the frame where the mapping became ready: every frame before it, stamped again (empty when none
+  // could be, after a device reset), for the vo stage, which holds their poses until then.
+  std::optional<std::vector<Restamp>> start;
 };
 
 // The report's numbers without the per-track list (which stays with the vo, reused frame to frame).
@@ -176,6 +190,12 @@ class Run {
     std::optional<std::uint32_t> step_epoch;
     std::optional<std::int64_t> last_t_ns;
     std::uint32_t last_epoch = 0;
+    std::optional<std::uint64_t> last_index;
+    std::optional<std::vector<Provisional>> start;
+    if (source_.clock() != SourceClock::kDataset) {
+      start.emplace();
+      start->reserve(2 * options_.camera_clock.ready_min_samples);
+    }
     pipeline::run_transform(raw_, mapped_, [&](Item& item) -> std::optional<Item> {
       if (live_) detector.check();
       if (!item.frame) {
@@ -185,9 +205,14 @@ class Run {
                                    : timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
         if (last_t_ns) item.t_ns = std::max(item.t_ns, *last_t_ns + kStampResolutionNs);
         last_t_ns = item.t_ns;
+        last_index = item.index;
         return std::move(item);
       }
-      map_frame_time(mapper, item, step_epoch);
+      const std::optional<timesync::MappedTime> mapped = map_frame_time(mapper, item, step_epoch);
+      if (start) restamp_start(mapper, mapped, *start, item);
+      // Only a frame that came straight before: the vo stage builds the prior from the item before.
+      if (item.previous && item.previous->index != last_index) item.previous.reset();
+      if (item.previous) last_t_ns = item.previous->t_ns;
       // The system clock itself went back: the frames follow it, flagged clock_step, from their new epoch on.
       const bool clock_stepped = item.clock_step && item.epoch != last_epoch;
       last_epoch = item.epoch;
@@ -202,21 +227,57 @@ class Run {
         return std::nullopt;
       }
       last_t_ns = item.t_ns;
+      last_index = item.index;
+      if (start && !item.start) {
+        start->push_back({item.index, item.frame->stereo.left.stamps.device, item.t_ns, item.epoch});
+      }
+      if (item.start) start.reset();
       return std::move(item);
     });
   }
 
-  void map_frame_time(timesync::ClockMapper& mapper, Item& item, std::optional<std::uint32_t>& step_epoch) {
+  std::optional<timesync::MappedTime> map_frame_time(timesync::ClockMapper& mapper, Item& item,
+                                                     std::optional<std::uint32_t>& step_epoch) {
     item.t_ns = item.frame->t_ns;
-    if (source_.clock() == SourceClock::kDataset) return;
+    if (source_.clock() == SourceClock::kDataset) return std::nullopt;
     hal::Stamps& stamps = item.frame->stereo.left.stamps;
-    if (auto mapped = mapper.stamp(stamps)) {
-      item.t_ns = mapped->system.ns;
-      if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
-      item.clock_step = step_epoch == mapped->epoch;
-      item.epoch = mapped->epoch;
-      item.frame->stereo.right.stamps.system = mapped->system;
-    }
+    auto mapped = mapper.stamp(stamps);
+    if (!mapped) return std::nullopt;
+    item.t_ns = mapped->system.ns;
+    if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
+    item.clock_step = step_epoch == mapped->epoch;
+    item.epoch = mapped->epoch;
+    item.frame->stereo.right.stamps.system = mapped->system;
+    return *mapped;
+  }
+
+  // A frame passed on before the camera clock's mapping was ready.
+  struct Provisional {
+    std::uint64_t index = 0;
+    hal::DeviceTime device;
+    std::int64_t t_ns = 0;
+    std::uint32_t epoch = 0;
+  };
+
+  // Until the camera clock's mapping is ready, a stamp rests on a few arrivals, the first frame's on its own
+  // alone: 3.7 ms late in the simulator, up to 85 ms on the bench. On a moving head that is a rotation, and
+  // the first frame's extrinsics orient the whole run. So the frames of that stretch are stamped again:
+  // the frame after each carries its new stamp, and the frame where the mapping became ready (or after
+  // twice its sample count, if it never does) carries all of them. After a device reset in that stretch
+  // their old stamps stand: the new mapping does not reach back across it.
+  void restamp_start(const timesync::ClockMapper& mapper, const std::optional<timesync::MappedTime>& mapped,
+                     const std::vector<Provisional>& start, Item& item) const {
+    const bool same_epoch = mapped && (start.empty() || start.front().epoch == mapped->epoch);
+    const auto again = [&](const Provisional& p) {
+      if (same_epoch) {
+        if (auto remapped = mapper.map(p.device)) return Restamp{p.index, remapped->system.ns};
+      }
+      return Restamp{p.index, p.t_ns};
+    };
+    if (same_epoch && !start.empty()) item.previous = again(start.back());
+    if (same_epoch && !mapped->ready && start.size() < 2 * options_.camera_clock.ready_min_samples) return;
+    item.start.emplace();
+    for (const Provisional& p : start) item.start->push_back(again(p));
   }
 
   // Holds each frame until the odometry has reached its time (or the wait ran out). The prior itself is
@@ -276,7 +337,11 @@ class Run {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     bool first_frame = true, after_gap = false;
     std::optional<hal::SystemTime> previous;
+    std::optional<std::uint64_t> previous_index;
     std::uint32_t previous_epoch = 0;
+    // Until the camera clock's mapping is ready, the poses wait here for their new stamps (restamp_start).
+    std::vector<PoseRecord> held;
+    bool holding = source_.clock() != SourceClock::kDataset;
     // The last frame with images: a short gap is tracked across from it.
     Eigen::Isometry3d last_frame_pose = pose;
     hal::SystemTime last_frame_t{0};
@@ -300,8 +365,22 @@ class Run {
       const bool reanchored = previous && item->frame && item->epoch != previous_epoch;
       record.clock_step = reanchored && item->clock_step;
       record.clock_epoch = item->epoch;
-      record.odometry = prior_for(previous, now, reanchored, moving,
-                                  previous_extrinsics ? &*previous_extrinsics : nullptr, known_extrinsics);
+      const auto prior_from = [&](std::optional<hal::SystemTime> t,
+                                  const std::optional<Eigen::Isometry3d>& at_t) {
+        return prior_for(t, now, reanchored, moving, at_t ? &*at_t : nullptr, known_extrinsics);
+      };
+      if (item->previous && item->previous->index == previous_index) {
+        const hal::SystemTime again{item->previous->t_ns};
+        record.odometry = prior_from(again, moving ? known_head_extrinsics(*odometry, again) : std::nullopt);
+        // The wheels' history may begin after the frame's new stamp (the simulated DSP starts with the
+        // cameras): its old one, which the history covers, then serves.
+        if (record.odometry.reason == odometry_input::NoPrior::kTooOld) {
+          record.odometry = prior_from(previous, previous_extrinsics);
+        }
+      } else {
+        record.odometry = prior_from(previous, previous_extrinsics);
+      }
+      previous_index = item->index;
       previous = now;
       previous_extrinsics = known_extrinsics != nullptr ? std::optional(extrinsics) : std::nullopt;
       if (item->frame) previous_epoch = item->epoch;
@@ -380,9 +459,72 @@ class Run {
       if (live_) record.exposure_to_pose_ns = timesync::system_now().ns - item->t_ns;
       record.dropped =
           raw_.statistics().dropped + mapped_.statistics().dropped + paired_.statistics().dropped;
-      poses_.push(std::move(record));
+      if (!holding) {
+        poses_.push(std::move(record));
+        continue;
+      }
+      held.push_back(std::move(record));
+      if (item->start) {
+        release_start(*odometry, *item->start, held, *world_extrinsics);
+        holding = false;
+      }
     }
+    // The stream ended before the mapping was ready: the poses go out on the stamps they have.
+    for (PoseRecord& record : held) poses_.push(std::move(record));
     poses_.close();
+  }
+
+  // The left camera's rectified extrinsics at `t` (a frame's system time), if the head was known there.
+  std::optional<Eigen::Isometry3d> known_head_extrinsics(const vo::StereoOdometry& odometry,
+                                                         hal::SystemTime t) const {
+    const odometry_input::FrameHead head =
+        options_.head->best_guess(hal::SystemTime{t.ns + options_.mid_exposure_offset_ns});
+    if (!head.known()) return std::nullopt;
+    return odometry.rectified_extrinsics(head.vehicle_from_camera);
+  }
+
+  // The poses held until the camera clock's mapping was ready go out on their new stamps. On a moving head
+  // each one is placed again with its head at that stamp, and the run's origin (`world`, the first frame's
+  // extrinsics) turns with the first one's; the vehicle poses to come use the new origin. What the VO and
+  // the local map were given meanwhile stays as it was.
+  void release_start(const vo::StereoOdometry& odometry, const std::vector<Restamp>& stamps,
+                     std::vector<PoseRecord>& held, Eigen::Isometry3d& world) {
+    const auto stamp_of = [&](std::uint64_t index) -> std::optional<std::int64_t> {
+      const auto it =
+          std::find_if(stamps.begin(), stamps.end(), [&](const Restamp& r) { return r.index == index; });
+      if (it == stamps.end()) return std::nullopt;
+      return it->t_ns;
+    };
+    const bool moving = options_.head != nullptr;
+    const Eigen::Isometry3d old_world = world;
+    const std::optional<std::int64_t> first = stamp_of(held.front().index);
+    if (moving && first) {
+      if (auto extrinsics = known_head_extrinsics(odometry, hal::SystemTime{*first})) world = *extrinsics;
+    }
+    const Eigen::Isometry3d turn = world * old_world.inverse();
+    if (first) {
+      spdlog::info(
+          "the first {} poses waited for the camera clock's mapping to be ready: frame {} stamped again by "
+          "{:+.2f} ms, the run's origin turned by {:.3f} deg",
+          held.size(), held.front().index, static_cast<double>(*first - held.front().t_ns) * 1e-6,
+          Eigen::AngleAxisd(turn.linear()).angle() / kRadPerDeg);
+    }
+    for (PoseRecord& record : held) {
+      const std::optional<std::int64_t> t = stamp_of(record.index);
+      if (t) record.t_ns = *t;
+      std::optional<odometry_input::FrameHead> head;
+      if (moving && t)
+        head = options_.head->best_guess(hal::SystemTime{*t + options_.mid_exposure_offset_ns});
+      if (head && head->known()) {
+        record.head = *head;
+        record.vehicle_pose =
+            world * record.camera_pose * odometry.rectified_extrinsics(head->vehicle_from_camera).inverse();
+      } else {
+        record.vehicle_pose = turn * record.vehicle_pose;
+      }
+    }
+    for (PoseRecord& record : held) poses_.push(std::move(record));
+    held.clear();
   }
 
   void output() {

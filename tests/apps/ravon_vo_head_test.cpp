@@ -3,10 +3,13 @@
 // the head fixed; and the head's columns in frames.csv.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,14 +60,61 @@ struct Drive {
   double distance = 0;  // along the true path, m
 };
 
+// The simulated cameras starting `skipped` frames after the wheels' DSP and the unit, as on a vehicle, with
+// their first pair arriving `delay` late, as the bench's first pair after the stream starts does (up to
+// 85 ms): the camera clock's mapping begins on that one arrival.
+class LateCameraStart final : public FrameSource {
+ public:
+  LateCameraStart(std::unique_ptr<FrameSource> source, int skipped, std::chrono::milliseconds delay)
+      : source_(std::move(source)), skipped_(skipped), delay_ns_(std::chrono::nanoseconds(delay).count()) {}
+  const hal::StereoCalibration& calibration() const override { return source_->calibration(); }
+  TruthFrame truth_frame() const override { return source_->truth_frame(); }
+  std::size_t frame_count() const override {
+    return source_->frame_count() - static_cast<std::size_t>(skipped_);
+  }
+  std::string description() const override { return source_->description(); }
+  SourceClock clock() const override { return source_->clock(); }
+  const mocks::sim::WheelSimulator* simulated_wheels() const override { return source_->simulated_wheels(); }
+  const mocks::sim::HeadSimulator* simulated_head() const override { return source_->simulated_head(); }
+  const hal::PanTiltChain* simulated_head_chain() const override { return source_->simulated_head_chain(); }
+  hal::Result<SourceFrame> next() override {
+    for (; skipped_ > 0; --skipped_) {
+      if (auto frame = source_->next(); !frame) return frame;
+    }
+    auto frame = source_->next();
+    if (frame && first_) {
+      first_ = false;
+      frame->stereo.left.stamps.host_arrival.ns += delay_ns_;
+      frame->stereo.right.stamps.host_arrival.ns += delay_ns_;
+    }
+    return frame;
+  }
+
+ private:
+  std::unique_ptr<FrameSource> source_;
+  int skipped_;
+  std::int64_t delay_ns_;
+  bool first_ = true;
+};
+
 // `ignore_head`: the control, which takes the moving cameras for fixed ones at zero angles.
-Drive drive(const rig::RigConfig& rig, odometry_input::HeadTiming timing, bool ignore_head = false) {
+struct LateStart {
+  int skipped = 0;
+  std::chrono::milliseconds delay{0};
+};
+
+Drive drive(const rig::RigConfig& rig, odometry_input::HeadTiming timing, bool ignore_head = false,
+            std::optional<LateStart> late_start = std::nullopt) {
   pipeline::clear_stop_request();
   Drive d;
   auto setup = open_rig(rig, std::nullopt, timing);
   EXPECT_TRUE(setup) << setup.error().message;
   if (!setup) return d;
   if (ignore_head) setup->options.head = nullptr;
+  if (late_start) {
+    setup->frames =
+        std::make_unique<LateCameraStart>(std::move(setup->frames), late_start->skipped, late_start->delay);
+  }
   PoseCollector sink;
   auto result = run_pipeline(*setup->frames, &*setup->priors, setup->feed.get(), setup->options, sink);
   EXPECT_TRUE(result) << result.error().message;
@@ -121,6 +171,36 @@ TEST(RavonVoMovingHead, FollowsAPanningHeadAsCloseAsAFixedOne) {
   EXPECT_LT(fixed.drift, 0.03);
   EXPECT_LT(moving.drift, 1.5 * fixed.drift + 0.005) << "the issue's bar is 1.5 times the fixed head's";
   EXPECT_GT(ignored.drift, 3 * moving.drift) << "the control: the head's motion taken for the vehicle's";
+}
+
+// The first frame's extrinsics orient the whole run, so its stamp must not rest on the one arrival the
+// camera clock's mapping had then. Its pose waits until the mapping is ready and goes out on the stamp that
+// mapping gives; the prior from each frame to the next is built on both stamps as the mapping then stands.
+TEST(RavonVoMovingHead, AFirstFrameThatArrivedLateIsStampedAgainOnceTheMappingIsReady) {
+  const rig::RigConfig moving_rig =
+      rig_of("  head: {profile: sinusoid, pan_amplitude_deg: 30, pan_frequency_hz: 0.2}\n");
+  // The cameras start half a second after the wheels and the unit (the simulated DSP begins with the drive).
+  const Drive on_time = drive(moving_rig, odometry_input::HeadTiming::kInterpolate, false, LateStart{5, {}});
+  const Drive late = drive(moving_rig, odometry_input::HeadTiming::kInterpolate, false,
+                           LateStart{5, std::chrono::milliseconds(80)});
+  ASSERT_GT(on_time.records.size(), 145u);
+  ASSERT_EQ(late.records.size(), on_time.records.size()) << "no frame dropped as stamped before the first";
+  EXPECT_EQ(late.summary.out_of_order, 0u);
+
+  // The frames are exposed every 100 ms: frame 0's spacing to frame 25, against the same in the other run.
+  const auto spacing = [](const Drive& d) { return d.records[25].t_ns - d.records[0].t_ns; };
+  EXPECT_NEAR(static_cast<double>(spacing(late)), static_cast<double>(spacing(on_time)), 1e6)
+      << "frame 0 on the ready mapping, not 80 ms late";
+  EXPECT_NEAR(static_cast<double>(spacing(on_time)), 2.5e9, 1e6);
+  for (std::size_t i = 1; i < late.records.size(); ++i) {
+    ASSERT_GT(late.records[i].t_ns, late.records[i - 1].t_ns) << "frame " << i;
+  }
+  std::printf(
+      "track20 320x240, panning head: drift %.3f %% with the first frame on time, %.3f %% with it 80 ms "
+      "late\n",
+      100 * on_time.drift, 100 * late.drift);
+  EXPECT_EQ(late.summary.vo_failures, 0u);
+  EXPECT_LT(late.drift, 1.5 * on_time.drift + 0.005);
 }
 
 TEST(RavonVoMovingHead, FramesCsvGivesTheHeadsStatusAndAngles) {
