@@ -52,8 +52,8 @@ struct Item {
   // While the camera clock's mapping is not ready: the frame before this one, stamped again by the mapping
   // as it now stands (the prior between the two is built on these stamps).
   std::optional<Restamp> previous;
-  // On the frame where the mapping became ready: every frame before it, stamped again (empty when none
-  // could be, after a device reset), for the vo stage, which holds their poses until then.
+  // On the frame where the mapping became ready: every frame before it, stamped again (after a device reset
+  // in that stretch, on their old stamps), for the vo stage, which holds their poses until then.
   std::optional<std::vector<Restamp>> start;
 };
 
@@ -353,7 +353,7 @@ class Run {
       Eigen::Isometry3d extrinsics = fixed_extrinsics;
       const Eigen::Isometry3d* raw_head = nullptr;
       if (moving) {
-        record.head = head->best_guess(hal::SystemTime{item->t_ns + options_.mid_exposure_offset_ns});
+        record.head = head_at(now);
         raw_head = &record.head->vehicle_from_camera;
         extrinsics = odometry->rectified_extrinsics(*raw_head);
       }
@@ -474,11 +474,15 @@ class Run {
     poses_.close();
   }
 
-  // The left camera's rectified extrinsics at `t` (a frame's system time), if the head was known there.
+  // The head at the exposure's mid-time of a frame stamped `t`.
+  odometry_input::FrameHead head_at(hal::SystemTime t) const {
+    return options_.head->best_guess(hal::SystemTime{t.ns + options_.mid_exposure_offset_ns});
+  }
+
+  // The left camera's rectified extrinsics for a frame stamped `t`, if the head was known there.
   std::optional<Eigen::Isometry3d> known_head_extrinsics(const vo::StereoOdometry& odometry,
                                                          hal::SystemTime t) const {
-    const odometry_input::FrameHead head =
-        options_.head->best_guess(hal::SystemTime{t.ns + options_.mid_exposure_offset_ns});
+    const odometry_input::FrameHead head = head_at(t);
     if (!head.known()) return std::nullopt;
     return odometry.rectified_extrinsics(head.vehicle_from_camera);
   }
@@ -513,8 +517,7 @@ class Run {
       const std::optional<std::int64_t> t = stamp_of(record.index);
       if (t) record.t_ns = *t;
       std::optional<odometry_input::FrameHead> head;
-      if (moving && t)
-        head = options_.head->best_guess(hal::SystemTime{*t + options_.mid_exposure_offset_ns});
+      if (moving && t) head = head_at(hal::SystemTime{*t});
       if (head && head->known()) {
         record.head = *head;
         record.vehicle_pose =

@@ -97,12 +97,12 @@ class LateCameraStart final : public FrameSource {
   bool first_ = true;
 };
 
-// `ignore_head`: the control, which takes the moving cameras for fixed ones at zero angles.
 struct LateStart {
   int skipped = 0;
   std::chrono::milliseconds delay{0};
 };
 
+// `ignore_head`: the control, which takes the moving cameras for fixed ones at zero angles.
 Drive drive(const rig::RigConfig& rig, odometry_input::HeadTiming timing, bool ignore_head = false,
             std::optional<LateStart> late_start = std::nullopt) {
   pipeline::clear_stop_request();
