@@ -102,6 +102,12 @@ hal::Result<rig::RigConfig> asl_rig(const std::filesystem::path& folder) {
   if (!std::filesystem::exists(rig_file)) return dataset_rig(rig::SourceKind::kAsl, folder);
   auto rig = rig::load_rig(rig_file);
   if (!rig) return tl::unexpected(rig.error());
+  // A recorded simulation's rig names the head's motion, not its chain: the replay takes the world's chain,
+  // and the unit's reports from the recording's can0.
+  const mocks::sim::SimConfig& sim = rig->source.sim;
+  if (!rig->head && rig->source.kind == rig::SourceKind::kSim &&
+      sim.head.profile != mocks::sim::HeadProfile::kFixed)
+    rig->head = mocks::sim::sim_head_chain(sim.rig, sim.head);
   rig->source = {rig::SourceKind::kRecording, {}, folder};
   rig->cameras.reset();
   rig->calibration.reset();  // the recording's sensor.yaml is the calibration the run used

@@ -2,7 +2,8 @@
 // the recorded CAN odometry, the rig's extrinsics and the cameras' recorded stamps, and writes the poses the
 // live run wrote, byte for byte; the recording's T_BS is the rig's vehicle_from_camera; every trajectory
 // file says its frame. So does a recording of the built-in world (ravon-record --sim), which has no rig
-// file to copy.
+// file to copy, and one of the world with its cameras on the panning pan/tilt unit (issue 23), whose reports
+// the recording's can0 holds beside the DSP's.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -119,6 +120,36 @@ TEST(RavonVoRecordingReplay, ARecordingOfTheBuiltInWorldReplaysWithItsOdometryAs
       0)
       << text_of(out / "live.log");
   ASSERT_NO_FATAL_FAILURE(expect_replay_as_live(recording, out));
+  fs::remove_all(out);
+}
+
+TEST(RavonVoRecordingReplay, ARecordingOfAPanningHeadReplaysWithTheUnitsReportsAsTheLiveRun) {
+  const fs::path out = fs::temp_directory_path() / ("ravon_vo_replay_head_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::string rig_text = text_of(RAVON_SOURCE_DIR "/apps/rig/examples/sim.yaml");
+  const std::string commented = "  # head: {profile: sinusoid";
+  const std::size_t head = rig_text.find(commented);
+  ASSERT_NE(head, std::string::npos) << "sim.yaml no longer shows the moving head";
+  rig_text.replace(head, commented.size(), "  head: {profile: sinusoid");
+  { std::ofstream(out / "rig.yaml") << rig_text; }
+  const fs::path recording = out / "recording";
+  ASSERT_EQ(ravon::test_support::run_logged({RAVON_RECORD_BINARY, "--config", (out / "rig.yaml").string(),
+                                             "--max-pairs", "25", "-o", recording.string()},
+                                            out / "record.log"),
+            0)
+      << text_of(out / "record.log");
+  ASSERT_EQ(ravon::test_support::run_logged(
+                {RAVON_VO_BINARY, "--config", (out / "rig.yaml").string(), "--max-frames", "25",
+                 "--no-display", "--no-publish", "--output", (out / "live").string()},
+                out / "live.log"),
+            0)
+      << text_of(out / "live.log");
+  EXPECT_NE(text_of(out / "live.log").find("overruled by the filter 0,"), std::string::npos)
+      << "the live run follows the head: " << text_of(out / "live.log");
+  ASSERT_NO_FATAL_FAILURE(expect_replay_as_live(recording, out));
+  EXPECT_EQ(text_of(out / "replay" / "trajectory_vehicle.kitti"),
+            text_of(out / "live" / "trajectory_vehicle.kitti"));
   fs::remove_all(out);
 }
 

@@ -1,6 +1,6 @@
 #include "odometry_input/head_source.hpp"
 
-#include "mocks/can/ptu_emitter.hpp"
+#include "mocks/can/simulated_vehicle_bus.hpp"
 
 namespace ravon::odometry_input {
 
@@ -46,12 +46,7 @@ drivers::dds::TimeHealth HeadSource::time_health(hal::SystemTime now) const {
 hal::Result<std::unique_ptr<HeadSource>> sim_ptu_source(std::span<const hal::HeadJointSample> samples,
                                                         const timesync::ClockMapperConfig& clock,
                                                         std::uint32_t bitrate) {
-  constexpr std::size_t kFramesPerSample = 2;
-  auto bus = std::make_unique<mocks::can::ScriptedCanBus>(kFramesPerSample * samples.size() + 1);
-  mocks::can::PtuEmitter emitter(*bus, bitrate);
-  for (const hal::HeadJointSample& sample : samples) emitter.emit(sample);
-  bus->finish();
-  return HeadSource::create(std::move(bus), clock);
+  return HeadSource::create(mocks::can::simulated_vehicle_bus({}, samples, bitrate), clock);
 }
 
 }  // namespace ravon::odometry_input

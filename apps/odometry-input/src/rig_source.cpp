@@ -4,9 +4,8 @@
 
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/can/socketcan_bus.hpp"
-#include "mocks/can/dsp_emitter.hpp"
 #include "mocks/can/playback_bus.hpp"
-#include "mocks/can/scripted_can_bus.hpp"
+#include "mocks/can/simulated_vehicle_bus.hpp"
 #include "mocks/recording/recording_reader.hpp"
 
 namespace ravon::odometry_input {
@@ -41,11 +40,7 @@ hal::Result<std::unique_ptr<CanSource>> sim_dsp_source(std::span<const hal::Whee
                                                        const drivers::can::WheelGeometry& geometry,
                                                        const timesync::ClockMapperConfig& clock,
                                                        std::uint32_t bitrate) {
-  auto bus = std::make_unique<mocks::can::ScriptedCanBus>(kDspFramesPerSample * samples.size() + 1);
-  mocks::can::DspEmitter emitter(*bus, bitrate);
-  for (const hal::WheelSample& sample : samples) emitter.emit(sample);
-  bus->finish();
-  return CanSource::create(std::move(bus), geometry, clock);
+  return CanSource::create(mocks::can::simulated_vehicle_bus(samples, {}, bitrate), geometry, clock);
 }
 
 hal::Result<RigSource> make_rig_source(const rig::RigConfig& rig,

@@ -7,10 +7,9 @@
 #include "drivers/can/slcan_bus.hpp"
 #include "drivers/can/socketcan_bus.hpp"
 #include "fake_stereo/synthetic_stereo_source.hpp"
-#include "mocks/can/dsp_emitter.hpp"
 #include "mocks/can/playback_bus.hpp"
-#include "mocks/can/scripted_can_bus.hpp"
 #include "mocks/can/sim_wheel_geometry.hpp"
+#include "mocks/can/simulated_vehicle_bus.hpp"
 #include "mocks/dataset/euroc.hpp"
 #include "mocks/dataset/kitti.hpp"
 #include "mocks/dataset/opencv_stereo_calibration.hpp"
@@ -24,7 +23,6 @@ namespace ravon::record {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::size_t kDspFramesPerSample = 3;
 
 hal::Result<mocks::dataset::AslCameraSensor> read_asl_sensor(const fs::path& file) {
   auto text = mocks::dataset::read_text_file(file);
@@ -39,14 +37,12 @@ hal::Result<std::unique_ptr<hal::CanBus>> replay_bus(const fs::path& recording) 
   return std::unique_ptr<hal::CanBus>(std::move(*bus));
 }
 
-// The simulated DSP's frames for every wheel sample of the drive, on a mock bus.
-std::unique_ptr<hal::CanBus> sim_dsp_bus(const mocks::sim::SimWorld& world, std::uint32_t bitrate) {
-  const auto& samples = world.wheels().samples();
-  auto bus = std::make_unique<mocks::can::ScriptedCanBus>(kDspFramesPerSample * samples.size() + 1);
-  mocks::can::DspEmitter emitter(*bus, bitrate);
-  for (const hal::WheelSample& sample : samples) emitter.emit(sample);
-  bus->finish();
-  return bus;
+// The simulated DSP's frames for every wheel sample of the drive and, when the head moves, the unit's for
+// every report, on one mock bus as on the vehicle.
+std::unique_ptr<hal::CanBus> sim_vehicle_bus(const mocks::sim::SimWorld& world, std::uint32_t bitrate) {
+  std::span<const hal::HeadJointSample> head;
+  if (world.config().head.profile != mocks::sim::HeadProfile::kFixed) head = world.head().samples();
+  return mocks::can::simulated_vehicle_bus(world.wheels().samples(), head, bitrate);
 }
 
 // Pre-generated synthetic pairs served in turn at a fixed rate on the wall clock.
@@ -148,7 +144,7 @@ hal::Result<RecordSources> open_rig_sources(const rig::RigConfig& rig, const fs:
   sources.wheels = rig.wheels;
   sources.decoder = rig.can.decoder;
   sources.copies.push_back(rig_file);
-  const bool mock_sim_dsp = rig.source.kind == rig::SourceKind::kSim &&
+  const bool mock_sim_bus = rig.source.kind == rig::SourceKind::kSim &&
                             rig.can.backend == rig::CanBackend::kMock && !rig.can.replay;
   switch (rig.source.kind) {
     case rig::SourceKind::kSim: {
@@ -156,7 +152,7 @@ hal::Result<RecordSources> open_rig_sources(const rig::RigConfig& rig, const fs:
       if (!world) return tl::unexpected(world.error());
       std::shared_ptr<mocks::sim::SimWorld> shared = std::move(*world);
       sources.calibration = shared->calibration();
-      if (mock_sim_dsp) sources.can = sim_dsp_bus(*shared, rig.can.mock_bitrate);
+      if (mock_sim_bus) sources.can = sim_vehicle_bus(*shared, rig.can.mock_bitrate);
       sources.camera = std::make_unique<mocks::sim::SimStereoCamera>(shared, mocks::sim::Playback::kPaced);
       sources.description = "simulated world (" + rig.name + ")";
       break;
@@ -191,7 +187,7 @@ hal::Result<RecordSources> open_rig_sources(const rig::RigConfig& rig, const fs:
   // The recording's sensor.yaml T_BS is then the vehicle's, as ASL readers expect it, not the calibration
   // file's body frame (identity for an OpenCV stereo calibration).
   if (rig.vehicle_from_camera) sources.calibration.body_from_left = *rig.vehicle_from_camera;
-  if (!mock_sim_dsp) {
+  if (!mock_sim_bus) {
     auto bus = open_can_bus(rig.can);
     if (!bus) return tl::unexpected(bus.error());
     sources.can = std::move(*bus);
@@ -206,7 +202,7 @@ hal::Result<RecordSources> open_sim_sources(const mocks::sim::SimConfig& config,
   RecordSources sources;
   sources.calibration = shared->calibration();
   sources.wheels = mocks::can::wheel_geometry_of(config.wheels);
-  sources.can = sim_dsp_bus(*shared, 500'000);
+  sources.can = sim_vehicle_bus(*shared, 500'000);
   sources.camera = std::make_unique<mocks::sim::SimStereoCamera>(
       shared, paced ? mocks::sim::Playback::kPaced : mocks::sim::Playback::kAsFastAsRead);
   sources.description = std::string("simulated world, scenario ") + mocks::sim::to_string(config.scenario);
