@@ -200,9 +200,17 @@ int main(int argc, char** argv) {
   if (rig.dds.publish && !no_publish) {
     auto publisher = apps::open_vo_publisher(*setup, rig.dds);
     if (publisher) {
-      publication.emplace(std::move(*publisher), **outputs);
-      spdlog::info("publishing {}, {} ({} -> {}) and {}", rig.dds.vo_topic, rig.dds.tf_topic,
-                   rig.dds.odom_frame, rig.dds.base_frame, rig.dds.status_topic);
+      // A keystore made before ravon-vo published the clocks may not grant it: the odometry still goes out.
+      std::optional<drivers::dds::TimeHealthPublisher> health;
+      if (auto opened = apps::open_time_health_publisher(*setup, rig.dds)) {
+        health.emplace(std::move(*opened));
+      } else {
+        spdlog::warn("not publishing {}: {}", rig.dds.time_health_topic, opened.error().message);
+      }
+      publication.emplace(std::move(*publisher), std::move(health),
+                          apps::PublishedClocks{setup->feed.get(), setup->head_feed.get()}, **outputs);
+      spdlog::info("publishing {}, {} ({} -> {}), {} and {}", rig.dds.vo_topic, rig.dds.tf_topic,
+                   rig.dds.odom_frame, rig.dds.base_frame, rig.dds.status_topic, rig.dds.time_health_topic);
     } else {
       spdlog::warn("not publishing over DDS: {}", publisher.error().message);
     }

@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "odometry_input/clock_health.hpp"
 #include "pipeline/stage.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "real_time_pacer.hpp"
@@ -55,6 +56,8 @@ struct Item {
   // On the frame where the mapping became ready: every frame before it, stamped again (after a device reset
   // in that stretch, on their old stamps), for the vo stage, which holds their poses until then.
   std::optional<std::vector<Restamp>> start;
+  // The camera clock's mapping after this frame (live and recorded sources), for /time_health.
+  std::optional<drivers::dds::TimeHealth> camera_clock;
 };
 
 // The report's numbers without the per-track list (which stays with the vo, reused frame to frame).
@@ -242,6 +245,8 @@ class Run {
     if (source_.clock() == SourceClock::kDataset) return std::nullopt;
     hal::Stamps& stamps = item.frame->stereo.left.stamps;
     auto mapped = mapper.stamp(stamps);
+    if (mapped) last_camera_mapped_ = *mapped;
+    item.camera_clock = odometry_input::clock_health("camera", mapper, last_camera_mapped_, {});
     if (!mapped) return std::nullopt;
     item.t_ns = mapped->system.ns;
     if (mapped->has(timesync::MapFlag::kClockStep)) step_epoch = mapped->epoch;
@@ -365,6 +370,7 @@ class Run {
       const bool reanchored = previous && item->frame && item->epoch != previous_epoch;
       record.clock_step = reanchored && item->clock_step;
       record.clock_epoch = item->epoch;
+      record.camera_clock = std::move(item->camera_clock);
       const auto prior_from = [&](std::optional<hal::SystemTime> t,
                                   const std::optional<Eigen::Isometry3d>& at_t) {
         return prior_for(t, now, reanchored, moving, at_t ? &*at_t : nullptr, known_extrinsics);
@@ -554,6 +560,7 @@ class Run {
   PoseSink& sink_;
   const bool live_;
   timesync::ClockStepSignal own_step_signal_;
+  timesync::MappedTime last_camera_mapped_;  // time stage only
   BoundedQueue<Item> raw_, mapped_, paired_;
   BoundedQueue<PoseRecord> poses_;
   RunSummary

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "drivers/dds/status_conversion.hpp"
 #include "frame_source.hpp"
 #include "hal/result.hpp"
 #include "odometry_input/head_extrinsics.hpp"
@@ -106,6 +107,9 @@ struct PoseRecord {
   bool tracked_across_gap = false;  // the first frame after a short camera gap: tracked from the last one
   bool clock_step = false;  // the first frame processed after a system clock step re-anchored the mapper
   std::uint32_t clock_epoch = 0;
+  // The camera clock's mapping after this frame (live and recorded sources; absent on datasets and
+  // placeholders), for /time_health.
+  std::optional<drivers::dds::TimeHealth> camera_clock;
   odometry_input::FramePrior odometry;  // the prior built for this frame (or why there is none)
   // Cameras on a moving head: the head at the exposure's mid-time (not kPose: the guess the frame was
   // placed with, HeadExtrinsics::best_guess). Absent: fixed cameras.

@@ -210,6 +210,12 @@ hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig
       *setup.participant, {dds.vo_topic, dds.status_topic, dds.tf_topic, {dds.odom_frame, dds.base_frame}});
 }
 
+hal::Result<drivers::dds::TimeHealthPublisher> open_time_health_publisher(Setup& setup,
+                                                                          const rig::DdsConfig& dds) {
+  if (auto joined = join_dds(setup); !joined) return tl::unexpected(joined.error());
+  return drivers::dds::TimeHealthPublisher::create(*setup.participant, dds.time_health_topic);
+}
+
 hal::Result<drivers::dds::OccupancyGridPublisher> open_map_publisher(Setup& setup,
                                                                      const rig::DdsConfig& dds) {
   if (auto joined = join_dds(setup); !joined) return tl::unexpected(joined.error());

@@ -71,6 +71,9 @@ hal::Status join_dds(Setup& setup);
 // The publisher of the rig's dds section, on the setup's participant (made here when the odometry did not
 // need one).
 hal::Result<drivers::dds::VoPublisher> open_vo_publisher(Setup& setup, const rig::DdsConfig& dds);
+// The device clocks' health (dds.time_health_topic), on the same participant.
+hal::Result<drivers::dds::TimeHealthPublisher> open_time_health_publisher(Setup& setup,
+                                                                          const rig::DdsConfig& dds);
 // The local map's publisher (dds.map_topic), on the same participant.
 hal::Result<drivers::dds::OccupancyGridPublisher> open_map_publisher(Setup& setup, const rig::DdsConfig& dds);
 

@@ -60,6 +60,12 @@ ravon_add_test(ravon_vo_map_tests SOURCES ravon_vo_map_test.cpp LINKS ravon::dds
 add_dependencies(ravon_vo_map_tests ravon-vo)
 target_compile_definitions(ravon_vo_map_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
 
+# ravon-vo's device clocks on /time_health, read back by a DDS reader in this process.
+ravon_add_test(ravon_vo_time_health_tests SOURCES ravon_vo_time_health_test.cpp LINKS ravon::dds ravon::timesync
+  ravon::test_support LABELS threaded CORES 1)
+add_dependencies(ravon_vo_time_health_tests ravon-vo)
+target_compile_definitions(ravon_vo_time_health_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>")
+
 # ravon-ptu against the emulated pan/tilt unit: its server in this process, and ravon-fake-stereo --dsp-pty
 # serving it beside the DSP and the cameras (root adds the loopback addresses; without them that case skips).
 ravon_add_test(ravon_ptu_tests SOURCES ravon_ptu_test.cpp ${PROJECT_SOURCE_DIR}/tests/aravis/child_process.cpp

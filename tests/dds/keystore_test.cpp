@@ -89,7 +89,7 @@ TEST_F(KeystoreTest, WritesTheGovernanceAndPermissionsDocuments) {
   const ks::PermissionsGrant& grant = grants->front();
   EXPECT_EQ(grant.name, "/ravon/vo");
   EXPECT_EQ(grant.subject_name, "CN=/ravon/vo");
-  EXPECT_THAT(grant.publish, ElementsAre("rt/vo/*", "rt/tf", "rt/local_map"));
+  EXPECT_THAT(grant.publish, ElementsAre("rt/vo/*", "rt/tf", "rt/local_map", "rt/time_health"));
   EXPECT_THAT(grant.subscribe, ElementsAre("rt/odom"));
   EXPECT_EQ(grant.default_rule, "DENY");
   EXPECT_EQ(grant.not_after - grant.not_before, std::chrono::days{365});
@@ -261,7 +261,7 @@ TEST_F(KeystoreTest, ListsEachEnclavesGrantsByRos2Names) {
   EXPECT_TRUE(odom_node.grants.subscribe.empty());
   const ks::EnclaveSummary& vo = listed->at(1);
   EXPECT_EQ(vo.enclave, "/ravon/vo");
-  EXPECT_THAT(vo.grants.publish, ElementsAre("/vo/*", "/tf", "/local_map"));
+  EXPECT_THAT(vo.grants.publish, ElementsAre("/vo/*", "/tf", "/local_map", "/time_health"));
   EXPECT_THAT(vo.grants.subscribe, ElementsAre("/odom"));
   const ks::EnclaveSummary& viewer = listed->at(2);
   EXPECT_EQ(viewer.enclave, "/tools/viewer");

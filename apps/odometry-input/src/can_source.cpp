@@ -1,5 +1,7 @@
 #include "odometry_input/can_source.hpp"
 
+#include "odometry_input/clock_health.hpp"
+
 namespace ravon::odometry_input {
 
 hal::Result<std::unique_ptr<CanSource>> CanSource::create(std::unique_ptr<hal::CanBus> bus,
@@ -39,9 +41,7 @@ hal::Result<hal::OdometrySample> CanSource::next(std::chrono::milliseconds timeo
 }
 
 drivers::dds::TimeHealth CanSource::time_health(hal::SystemTime now) const {
-  const timesync::ClockMapperStatistics& s = mapper_.statistics();
-  return {now,        "dsp",    mapper_.ready(), last_mapped_.error_bound_ns, last_mapped_.epoch, s.samples,
-          s.outliers, s.resets, s.clock_steps};
+  return clock_health("dsp", mapper_, last_mapped_, now);
 }
 
 }  // namespace ravon::odometry_input

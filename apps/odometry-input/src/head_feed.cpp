@@ -37,8 +37,13 @@ void HeadFeed::stop() {
 
 void HeadFeed::run() {
   detail::pump(
-      *source_, stop_, "pan/tilt unit", [this](const hal::HeadJointSample& sample) { write(sample); },
+      *source_, stop_, "pan/tilt unit",
+      [this](const hal::HeadJointSample& sample) {
+        write(sample);
+        clock_.note(source_->time_health({}));
+      },
       [this](detail::PumpEvent event) {
+        if (event == detail::PumpEvent::kRejected) clock_.note(source_->time_health({}));
         {
           std::scoped_lock lock(mutex_);
           switch (event) {

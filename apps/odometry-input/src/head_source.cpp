@@ -1,6 +1,7 @@
 #include "odometry_input/head_source.hpp"
 
 #include "mocks/can/simulated_vehicle_bus.hpp"
+#include "odometry_input/clock_health.hpp"
 
 namespace ravon::odometry_input {
 
@@ -38,9 +39,7 @@ hal::Result<hal::HeadJointSample> HeadSource::next(std::chrono::milliseconds tim
 }
 
 drivers::dds::TimeHealth HeadSource::time_health(hal::SystemTime now) const {
-  const timesync::ClockMapperStatistics& s = mapper_.statistics();
-  return {now,        "ptu",    mapper_.ready(), last_mapped_.error_bound_ns, last_mapped_.epoch, s.samples,
-          s.outliers, s.resets, s.clock_steps};
+  return clock_health("ptu", mapper_, last_mapped_, now);
 }
 
 hal::Result<std::unique_ptr<HeadSource>> sim_ptu_source(std::span<const hal::HeadJointSample> samples,

@@ -91,8 +91,12 @@ void OdometryFeed::stop() {
 void OdometryFeed::run_source() {
   detail::pump(
       *source_, stop_, "odometry source",
-      [this](const hal::OdometrySample& sample) { write(sample, std::nullopt); },
+      [this](const hal::OdometrySample& sample) {
+        write(sample, std::nullopt);
+        clock_.note(source_->time_health({}));
+      },
       [this](detail::PumpEvent event) {
+        if (event == detail::PumpEvent::kRejected) clock_.note(source_->time_health({}));
         if (event == detail::PumpEvent::kEnded) {
           finish();
           return;

@@ -50,6 +50,7 @@ void read_dds(YamlSection section, const std::filesystem::path& base_dir, DdsCon
   read_topic(section, "status_topic", dds.status_topic);
   read_topic(section, "tf_topic", dds.tf_topic);
   read_topic(section, "map_topic", dds.map_topic);
+  read_topic(section, "time_health_topic", dds.time_health_topic);
   read_frame(section, "odom_frame", dds.odom_frame);
   read_frame(section, "base_frame", dds.base_frame);
   if (dds.odom_frame == dds.base_frame) section.error("base_frame", "must differ from odom_frame");

@@ -4,8 +4,8 @@
 // exposure's mid-time (HeadExtrinsics); it never blocks the writer. A gap in the samples needs no record
 // of its own here: the history refuses to interpolate across samples further apart than max_gap_ns.
 //
-// Threads: start() runs the writer thread; statistics(), wait_for() and the history's lookups may be
-// called from any thread. stop() or the destructor stops and joins it.
+// Threads: start() runs the writer thread; statistics(), time_health(), wait_for() and the history's
+// lookups may be called from any thread. stop() or the destructor stops and joins it.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -17,6 +17,7 @@
 
 #include "hal/head.hpp"
 #include "hal/result.hpp"
+#include "odometry_input/clock_health.hpp"
 #include "odometry_input/head_source.hpp"
 #include "timesync/head_pose_history.hpp"
 
@@ -51,6 +52,8 @@ class HeadFeed {
 
   const timesync::HeadPoseHistory& history() const { return *history_; }
   HeadFeedStatistics statistics() const;
+  // The unit's clock mapping (clock "ptu") after its latest sample, stamped `now`; absent before the first.
+  std::optional<drivers::dds::TimeHealth> time_health(hal::SystemTime now) const { return clock_.at(now); }
   // Waits until the history holds a sample at or after `t`, the feed ended, or `timeout` passed; returns
   // whether such a sample is there. For a frame whose head pose must be interpolated at `t`.
   bool wait_for(hal::SystemTime t, std::chrono::milliseconds timeout) const;
@@ -65,6 +68,7 @@ class HeadFeed {
   mutable std::mutex mutex_;  // guards statistics_; the history needs none
   mutable std::condition_variable pushed_;
   HeadFeedStatistics statistics_;
+  ClockHealthSnapshot clock_;
   std::atomic<bool> stop_{false};
   std::thread thread_;  // last: it runs on the members above
 };

@@ -44,8 +44,8 @@ class HeadSource {
   timesync::MappedTime last_mapped_;
 };
 
-// The simulated unit's samples put on a mock bus as its frames (mocks::can::simulated_vehicle_bus at `bitrate`), then
-// played as fast as they are received, then kEndOfStream.
+// The simulated unit's samples put on a mock bus as its frames (mocks::can::simulated_vehicle_bus at
+// `bitrate`), then played as fast as they are received, then kEndOfStream.
 hal::Result<std::unique_ptr<HeadSource>> sim_ptu_source(std::span<const hal::HeadJointSample> samples,
                                                         const timesync::ClockMapperConfig& clock,
                                                         std::uint32_t bitrate = 500'000);

@@ -8,8 +8,8 @@
 // at the identity) are recorded with the stamps around them, so that no prior is built across one even where
 // the history could interpolate on both sides.
 //
-// Threads: start() runs the writer thread; statistics(), health(), gap_between(), wait_for() and the
-// history's lookups may be called from any thread. stop() or the destructor stops and joins it.
+// Threads: start() runs the writer thread; statistics(), health(), time_health(), gap_between(), wait_for()
+// and the history's lookups may be called from any thread. stop() or the destructor stops and joins it.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -24,6 +24,7 @@
 #include "drivers/dds/odometry_subscriber.hpp"
 #include "drivers/dds/participant.hpp"
 #include "hal/result.hpp"
+#include "odometry_input/clock_health.hpp"
 #include "odometry_input/odometry_source.hpp"
 #include "timesync/odometry_history.hpp"
 
@@ -100,6 +101,9 @@ class OdometryFeed {
   const timesync::OdometryHistory& history() const { return *history_; }
   FeedStatistics statistics() const;
   FeedHealth health(hal::HostTime now) const;
+  // A local source's clock mapping (OdometrySource::time_health) after its latest sample, stamped `now`;
+  // absent before the first and over DDS, where the publishing node reports its own clock.
+  std::optional<drivers::dds::TimeHealth> time_health(hal::SystemTime now) const { return clock_.at(now); }
   // The first recorded gap that overlaps (from, to], if any.
   std::optional<FeedGap> gap_between(hal::SystemTime from, hal::SystemTime to) const;
   // Waits until the history holds a sample at or after `t`, the feed ended, or `timeout` passed; returns
@@ -130,6 +134,7 @@ class OdometryFeed {
   std::vector<FeedGap> gaps_;
   FeedStatistics statistics_;
   hal::HostTime last_arrival_;
+  ClockHealthSnapshot clock_;
 
   std::unique_ptr<OdometrySource> source_;
   std::atomic<bool> stop_{false};

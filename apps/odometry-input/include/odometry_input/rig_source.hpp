@@ -41,8 +41,8 @@ hal::Result<std::unique_ptr<CanSource>> replay_source(std::span<const hal::CanFr
                                                       const drivers::can::WheelGeometry& geometry,
                                                       const timesync::ClockMapperConfig& clock,
                                                       const drivers::can::DspDecoderConfig& decoder = {});
-// The simulated DSP's wheel samples put on a mock bus as the DSP's frames (mocks::can::simulated_vehicle_bus at
-// `bitrate`), then played like replay_source. Stamps: the simulator's host clock (host_epoch + true time).
+// The simulated DSP's wheel samples put on a mock bus as the DSP's frames (mocks::can::simulated_vehicle_bus
+// at `bitrate`), then played like replay_source. Stamps: the simulator's host clock (host_epoch + true time).
 hal::Result<std::unique_ptr<CanSource>> sim_dsp_source(std::span<const hal::WheelSample> samples,
                                                        const drivers::can::WheelGeometry& geometry,
                                                        const timesync::ClockMapperConfig& clock,

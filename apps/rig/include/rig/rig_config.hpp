@@ -94,8 +94,9 @@ struct DdsConfig {
   std::string vo_topic = "/vo/odom";
   std::string status_topic = "/vo/status";
   std::string tf_topic = "/tf";
-  std::string map_topic = "/local_map";  // the local obstacle map (ravon-vo --map)
-  std::string odom_frame = "odom";       // the VO's world: the vehicle where the run started
+  std::string map_topic = "/local_map";            // the local obstacle map (ravon-vo --map)
+  std::string time_health_topic = "/time_health";  // the device clocks' mappings
+  std::string odom_frame = "odom";                 // the VO's world: the vehicle where the run started
   std::string base_frame = "base_link";
   DdsSecurityConfig security;
 };

@@ -174,8 +174,9 @@ Grants odom_node_grants() {
 }
 
 Grants vo_grants() {
-  return {.publish = {"/vo/*", std::string(kTfTopic), std::string(kLocalMapTopic)},
-          .subscribe = {std::string(kWheelOdometryTopic)}};
+  return {
+      .publish = {"/vo/*", std::string(kTfTopic), std::string(kLocalMapTopic), std::string(kTimeHealthTopic)},
+      .subscribe = {std::string(kWheelOdometryTopic)}};
 }
 
 }  // namespace ravon::drivers::dds::keystore

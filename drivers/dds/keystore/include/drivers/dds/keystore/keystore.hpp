@@ -48,7 +48,7 @@ hal::Status create_enclave(const std::filesystem::path& root, std::string_view e
 
 // The grants that ravon's own programs need, by their default topic names.
 Grants odom_node_grants();  // ravon-odom-node: publish /odom and /time_health
-Grants vo_grants();         // ravon-vo: subscribe /odom; publish /vo/*, /tf and /local_map
+Grants vo_grants();         // ravon-vo: subscribe /odom; publish /vo/*, /tf, /local_map and /time_health
 
 // An enclave's files, checked: each present and parsing; the certificate signed by the identity CA and
 // valid now; the key the certificate's; governance and permissions signed by the permissions CA; the
