@@ -198,7 +198,12 @@ void run_bench(const FakeRigAddresses& rig, mocks::sim::HeadProfile profile) {
   // The unit is in step too: each frame has the head's pose at its exposure.
   EXPECT_GE(head_frames, (best_length - 1) * 9 / 10);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "top_view.png")) << "no top view of the live run";
-  std::filesystem::remove_all(dir);
+  // A failed run keeps its log, frames.csv and trajectories: a rare failure on a loaded machine is seen once.
+  if (::testing::Test::HasFailure()) {
+    std::printf("kept %s for the failure\n", dir.c_str());
+  } else {
+    std::filesystem::remove_all(dir);
+  }
 }
 
 TEST(RavonVoBench, FakeGigeStereoAndDspOnLoopbackMeetTheSimulatedTrackBar) {
