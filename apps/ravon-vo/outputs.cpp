@@ -255,6 +255,10 @@ bool Outputs::finish(const RunSummary& summary) {
     std::printf("latency exposure -> pose: %s\n", pipeline::format(summary.exposure_to_pose).c_str());
   }
   std::printf("latency receive -> pose: %s\n", pipeline::format(summary.ingest_to_pose).c_str());
+  if (summary.waited_for_clock > 0) {
+    std::printf("not in the latencies: the first %zu frames, which waited for the camera clock's mapping\n",
+                summary.waited_for_clock);
+  }
   if (summary.unreadable_images > 0) {
     std::printf("unreadable images: %zu (bridged as lost frames)\n", summary.unreadable_images);
   }

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <numbers>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <thread>
@@ -31,15 +30,8 @@ using pipeline::Overflow;
 
 // Stamps written closer than this would print alike in frames.csv (microseconds).
 constexpr std::int64_t kStampResolutionNs = 1'000;
-constexpr double kRadPerDeg = std::numbers::pi / 180;
 // Finite sources wait this long for the odometry that covers a frame.
 constexpr std::chrono::milliseconds kFiniteOdometryWait{5000};
-
-// A frame stamped again, once the camera clock's mapping was ready (Item::previous, Item::start).
-struct Restamp {
-  std::uint64_t index = 0;  // Item::index
-  std::int64_t t_ns = 0;
-};
 
 // One frame (or camera-gap placeholder) on its way through the stages.
 struct Item {
@@ -50,15 +42,19 @@ struct Item {
   std::int64_t t_ns = 0;                  // after the time stage: the exposure on system time
   bool clock_step = false;                // the camera clock's mapping epoch began with a system clock step
   std::uint32_t epoch = 0;
-  // While the camera clock's mapping is not ready: the frame before this one, stamped again by the mapping
-  // as it now stands (the prior between the two is built on these stamps).
-  std::optional<Restamp> previous;
-  // On the frame where the mapping became ready: every frame before it, stamped again (after a device reset
-  // in that stretch, on their old stamps), for the vo stage, which holds their poses until then.
-  std::optional<std::vector<Restamp>> start;
+  // The frame waited in the time stage for the camera clock's mapping to be ready (the run's start); its
+  // stamp before that mapping stamped it again.
+  bool waited_for_clock = false;
+  std::optional<std::int64_t> first_t_ns;
   // The camera clock's mapping after this frame (live and recorded sources), for /time_health.
   std::optional<drivers::dds::TimeHealth> camera_clock;
 };
+
+// The frames that waited at the start for the camera clock's mapping come on in a burst, which every queue
+// must take whole, whatever its policy: neither they nor a frame after them may push one of them out.
+void forward(BoundedQueue<Item>& queue, Item item) {
+  queue.push(std::move(item), [](const Item& held) { return held.waited_for_clock; });
+}
 
 // The report's numbers without the per-track list (which stays with the vo, reused frame to frame).
 void copy_scalars(const vo::FrameReport& from, vo::FrameReport& to) {
@@ -186,57 +182,54 @@ class Run {
     raw_.close();
   }
 
+  // Until the camera clock's mapping is ready, a stamp rests on a few arrivals, the first frame's on its own
+  // alone: 3.7 ms late in the simulator, up to 100 ms on the bench, where the first pairs come in a burst.
+  // On a moving head that is a rotation: the gate then refuses the flow, and the first frame's extrinsics
+  // orient the whole run. So the frames of that stretch wait here and go on stamped again once the mapping
+  // is ready (or after twice its sample count, if it never becomes so). After a device reset in that
+  // stretch, they go on at once, the older ones on their old stamps: the new mapping does not reach back.
   void map_time(timesync::ClockMapper& mapper) {
     timesync::SystemClockStepDetector detector(
         options_.clock_step_threshold_ns,
         options_.step_signal != nullptr ? options_.step_signal : &own_step_signal_);
     std::optional<std::uint32_t> step_epoch;
-    std::optional<std::int64_t> last_t_ns;
-    std::uint32_t last_epoch = 0;
-    std::optional<std::uint64_t> last_index;
-    std::optional<std::vector<Provisional>> start;
+    StampOrder order;
+    const std::size_t wait_limit = 2 * options_.camera_clock.ready_min_samples;
+    std::optional<std::vector<Item>> waiting;
     if (source_.clock() != SourceClock::kDataset) {
-      start.emplace();
-      start->reserve(2 * options_.camera_clock.ready_min_samples);
+      waiting.emplace();
+      waiting->reserve(wait_limit);
     }
-    pipeline::run_transform(raw_, mapped_, [&](Item& item) -> std::optional<Item> {
+    while (auto item = raw_.pop()) {
       if (live_) detector.check();
-      if (!item.frame) {
+      std::optional<timesync::MappedTime> mapped;
+      if (item->frame) {
+        mapped = map_frame_time(mapper, *item, step_epoch);
+      } else {
         // A lost frame's own stamp (datasets), or when a frame would have been exposed had it come now
         // (live). A pair that comes late after all may be older than that, and is then dropped below.
-        item.t_ns = item.lost_t_ns ? *item.lost_t_ns
-                                   : timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
-        if (last_t_ns) item.t_ns = std::max(item.t_ns, *last_t_ns + kStampResolutionNs);
-        last_t_ns = item.t_ns;
-        last_index = item.index;
-        return std::move(item);
+        item->t_ns = item->lost_t_ns ? *item->lost_t_ns
+                                     : timesync::system_now().ns - options_.camera_clock.transport_latency_ns;
       }
-      const std::optional<timesync::MappedTime> mapped = map_frame_time(mapper, item, step_epoch);
-      if (start) restamp_start(mapper, mapped, *start, item);
-      // Only a frame that came straight before: the vo stage builds the prior from the item before.
-      if (item.previous && item.previous->index != last_index) item.previous.reset();
-      if (item.previous) last_t_ns = item.previous->t_ns;
-      // The system clock itself went back: the frames follow it, flagged clock_step, from their new epoch on.
-      const bool clock_stepped = item.clock_step && item.epoch != last_epoch;
-      last_epoch = item.epoch;
-      if (last_t_ns && !clock_stepped && item.t_ns < *last_t_ns + kStampResolutionNs) {
-        if (out_of_order_++ == 0) {
-          spdlog::warn(
-              "frame {} stamped {:.6f} s, not after the pose before it ({:.6f} s): dropped (further "
-              "ones only counted)",
-              item.frame->stereo.sequence, static_cast<double>(item.t_ns) * 1e-9,
-              static_cast<double>(*last_t_ns) * 1e-9);
-        }
-        return std::nullopt;
+      if (!waiting) {
+        pass_on(std::move(*item), order);
+        continue;
       }
-      last_t_ns = item.t_ns;
-      last_index = item.index;
-      if (start && !item.start) {
-        start->push_back({item.index, item.frame->stereo.left.stamps.device, item.t_ns, item.epoch});
+      const bool reset =
+          mapped && !waiting->empty() && waiting->front().frame && waiting->front().epoch != mapped->epoch;
+      item->waited_for_clock = true;
+      // A live driver lends its images from a pool of a few buffers: the waiting frames give them back.
+      if (live_ && item->frame) {
+        for (hal::CameraFrame* camera : {&item->frame->stereo.left, &item->frame->stereo.right})
+          camera->image = hal::Image::copy_of(camera->image);
       }
-      if (item.start) start.reset();
-      return std::move(item);
-    });
+      waiting->push_back(std::move(*item));
+      if (!reset && !(mapped && mapped->ready) && waiting->size() < wait_limit) continue;
+      release_waiting(mapper, *waiting, order);
+      waiting.reset();
+    }
+    if (waiting) release_waiting(mapper, *waiting, order);  // the stream ended first: on the stamps they have
+    mapped_.close();
   }
 
   std::optional<timesync::MappedTime> map_frame_time(timesync::ClockMapper& mapper, Item& item,
@@ -256,51 +249,76 @@ class Run {
     return *mapped;
   }
 
-  // A frame passed on before the camera clock's mapping was ready.
-  struct Provisional {
-    std::uint64_t index = 0;
-    hal::DeviceTime device;
-    std::int64_t t_ns = 0;
-    std::uint32_t epoch = 0;
+  // The time stage's order: every stamp after the one before.
+  struct StampOrder {
+    std::optional<std::int64_t> last_t_ns;
+    std::uint32_t last_epoch = 0;
   };
 
-  // Until the camera clock's mapping is ready, a stamp rests on a few arrivals, the first frame's on its own
-  // alone: 3.7 ms late in the simulator, up to 85 ms on the bench. On a moving head that is a rotation, and
-  // the first frame's extrinsics orient the whole run. So the frames of that stretch are stamped again:
-  // the frame after each carries its new stamp, and the frame where the mapping became ready (or after
-  // twice its sample count, if it never does) carries all of them. After a device reset in that stretch
-  // their old stamps stand: the new mapping does not reach back across it.
-  void restamp_start(const timesync::ClockMapper& mapper, const std::optional<timesync::MappedTime>& mapped,
-                     const std::vector<Provisional>& start, Item& item) const {
-    const bool same_epoch = mapped && (start.empty() || start.front().epoch == mapped->epoch);
-    const auto again = [&](const Provisional& p) {
-      if (same_epoch) {
-        if (auto remapped = mapper.map(p.device)) return Restamp{p.index, remapped->system.ns};
+  // On to the pairing, unless the frame is stamped no later than the one before (counted, the first logged).
+  void pass_on(Item item, StampOrder& order) {
+    if (!item.frame) {
+      if (order.last_t_ns) item.t_ns = std::max(item.t_ns, *order.last_t_ns + kStampResolutionNs);
+    } else {
+      // The system clock itself went back: the frames follow it, flagged clock_step, from their new epoch on.
+      const bool clock_stepped = item.clock_step && item.epoch != order.last_epoch;
+      order.last_epoch = item.epoch;
+      if (order.last_t_ns && !clock_stepped && item.t_ns < *order.last_t_ns + kStampResolutionNs) {
+        if (out_of_order_++ == 0) {
+          spdlog::warn(
+              "frame {} stamped {:.6f} s, not after the pose before it ({:.6f} s): dropped (further "
+              "ones only counted)",
+              item.frame->stereo.sequence, static_cast<double>(item.t_ns) * 1e-9,
+              static_cast<double>(*order.last_t_ns) * 1e-9);
+        }
+        return;
       }
-      return Restamp{p.index, p.t_ns};
-    };
-    if (same_epoch && !start.empty()) item.previous = again(start.back());
-    if (same_epoch && !mapped->ready && start.size() < 2 * options_.camera_clock.ready_min_samples) return;
-    item.start.emplace();
-    for (const Provisional& p : start) item.start->push_back(again(p));
+    }
+    order.last_t_ns = item.t_ns;
+    forward(mapped_, std::move(item));
+  }
+
+  // The frames that waited, stamped again by the mapping as it now stands where they share its epoch.
+  void release_waiting(const timesync::ClockMapper& mapper, std::vector<Item>& waiting, StampOrder& order) {
+    std::optional<std::int64_t> first_shift_ns;
+    for (Item& item : waiting) {
+      if (!item.frame) continue;
+      hal::StereoFrame& stereo = item.frame->stereo;
+      const auto again = mapper.map(stereo.left.stamps.device);
+      if (!again || again->epoch != item.epoch) continue;
+      if (!first_shift_ns) first_shift_ns = again->system.ns - item.t_ns;
+      item.first_t_ns = item.t_ns;
+      item.t_ns = again->system.ns;
+      stereo.left.stamps.system = again->system;
+      stereo.right.stamps.system = again->system;
+    }
+    if (first_shift_ns) {
+      spdlog::info(
+          "the first {} frames waited for the camera clock's mapping to be ready (frame {} stamped again by "
+          "{:+.2f} ms)",
+          waiting.size(), waiting.front().index, static_cast<double>(*first_shift_ns) * 1e-6);
+    }
+    for (Item& item : waiting) pass_on(std::move(item), order);
+    waiting.clear();
   }
 
   // Holds each frame until the odometry has reached its time (or the wait ran out). The prior itself is
   // built by the vo stage from the frame it processed last, since the queue in between may drop frames.
   void pair() {
-    pipeline::run_transform(mapped_, paired_, [&](Item& item) -> std::optional<Item> {
+    while (auto item = mapped_.pop()) {
       // One bound for both waits: the DSP's and the unit's samples come side by side.
       const auto wait = live_ ? options_.odometry_wait : kFiniteOdometryWait;
       const auto deadline = std::chrono::steady_clock::now() + wait;
-      if (priors_ != nullptr && feed_ != nullptr) feed_->wait_for(hal::SystemTime{item.t_ns}, wait);
+      if (priors_ != nullptr && feed_ != nullptr) feed_->wait_for(hal::SystemTime{item->t_ns}, wait);
       if (options_.head_feed != nullptr) {
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
             deadline - std::chrono::steady_clock::now());
-        options_.head_feed->wait_for(hal::SystemTime{item.t_ns + options_.mid_exposure_offset_ns},
+        options_.head_feed->wait_for(hal::SystemTime{item->t_ns + options_.mid_exposure_offset_ns},
                                      std::max(left, std::chrono::milliseconds(0)));
       }
-      return std::move(item);
-    });
+      forward(paired_, std::move(*item));
+    }
+    paired_.close();
   }
 
   // `before`, `after`: a moving head's rectified extrinsics at `previous` and `now`; null where the head pose
@@ -341,12 +359,11 @@ class Run {
     std::optional<Eigen::Isometry3d> previous_extrinsics, last_frame_extrinsics;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     bool first_frame = true, after_gap = false;
-    std::optional<hal::SystemTime> previous;
-    std::optional<std::uint64_t> previous_index;
+    std::optional<hal::SystemTime> previous, previous_first_stamp;
     std::uint32_t previous_epoch = 0;
-    // Until the camera clock's mapping is ready, the poses wait here for their new stamps (restamp_start).
-    std::vector<PoseRecord> held;
-    bool holding = source_.clock() != SourceClock::kDataset;
+    // On a moving head, the frames before the first one with the head's pose (which came before the unit's
+    // first report) wait here for the origin (place_origin).
+    std::vector<PoseRecord> before_head;
     // The last frame with images: a short gap is tracked across from it.
     Eigen::Isometry3d last_frame_pose = pose;
     hal::SystemTime last_frame_t{0};
@@ -364,30 +381,22 @@ class Run {
       }
       const bool head_known = !moving || record.head->known();
       const Eigen::Isometry3d* known_extrinsics = moving && head_known ? &extrinsics : nullptr;
-      if (!world_extrinsics) world_extrinsics = extrinsics;
       // The frame that began a new mapping epoch may have been dropped on the way: the epoch tells it.
       // Placeholders carry no epoch of their own.
       const bool reanchored = previous && item->frame && item->epoch != previous_epoch;
       record.clock_step = reanchored && item->clock_step;
       record.clock_epoch = item->epoch;
       record.camera_clock = std::move(item->camera_clock);
-      const auto prior_from = [&](std::optional<hal::SystemTime> t,
-                                  const std::optional<Eigen::Isometry3d>& at_t) {
-        return prior_for(t, now, reanchored, moving, at_t ? &*at_t : nullptr, known_extrinsics);
-      };
-      if (item->previous && item->previous->index == previous_index) {
-        const hal::SystemTime again{item->previous->t_ns};
-        record.odometry = prior_from(again, moving ? known_head_extrinsics(*odometry, again) : std::nullopt);
-        // The wheels' history may begin after the frame's new stamp (the simulated DSP starts with the
-        // cameras): its old one, which the history covers, then serves.
-        if (record.odometry.reason == odometry_input::NoPrior::kTooOld) {
-          record.odometry = prior_from(previous, previous_extrinsics);
-        }
-      } else {
-        record.odometry = prior_from(previous, previous_extrinsics);
+      const Eigen::Isometry3d* before = previous_extrinsics ? &*previous_extrinsics : nullptr;
+      record.odometry = prior_for(previous, now, reanchored, moving, before, known_extrinsics);
+      // The wheels' history may begin after the first frame's new stamp (the simulated DSP starts with the
+      // cameras): its first stamp, which the history covers, then serves.
+      if (record.odometry.reason == odometry_input::NoPrior::kTooOld && previous_first_stamp) {
+        record.odometry = prior_for(previous_first_stamp, now, reanchored, moving, before, known_extrinsics);
       }
-      previous_index = item->index;
       previous = now;
+      previous_first_stamp.reset();
+      if (item->first_t_ns) previous_first_stamp = hal::SystemTime{*item->first_t_ns};
       previous_extrinsics = known_extrinsics != nullptr ? std::optional(extrinsics) : std::nullopt;
       if (item->frame) previous_epoch = item->epoch;
       const vo::MotionPrior* prior = record.odometry.prior ? &*record.odometry.prior : nullptr;
@@ -456,84 +465,87 @@ class Run {
         last_frame_extrinsics = previous_extrinsics;
       }
       record.camera_pose = pose;
+      record.ingest_ns = item->ingest_ns;
+      record.ingest_to_pose_ns = steady_ns() - item->ingest_ns;
+      record.waited_for_clock = item->waited_for_clock;
+      if (live_) record.exposure_to_pose_ns = timesync::system_now().ns - item->t_ns;
+      record.dropped =
+          raw_.statistics().dropped + mapped_.statistics().dropped + paired_.statistics().dropped;
+      if (!world_extrinsics) {
+        if (!head_known) {
+          before_head.push_back(std::move(record));
+          continue;
+        }
+        world_extrinsics = place_origin(extrinsics, pose, record, before_head);
+      }
       // As StepResult::vehicle_pose, along the pipeline's own chain (which the odometry carries across
       // failures and restarts): the first frame's extrinsics, then this frame's.
       record.vehicle_pose = *world_extrinsics * pose * (moving ? extrinsics.inverse() : fixed_inverse);
       if (options_.tap != nullptr && record.vo_ok) options_.tap->on_step(*odometry, record);
-      record.ingest_ns = item->ingest_ns;
-      record.ingest_to_pose_ns = steady_ns() - item->ingest_ns;
-      if (live_) record.exposure_to_pose_ns = timesync::system_now().ns - item->t_ns;
-      record.dropped =
-          raw_.statistics().dropped + mapped_.statistics().dropped + paired_.statistics().dropped;
-      if (!holding) {
+      poses_.push(std::move(record));
+    }
+    // The head never had a pose: those frames go out placed on its guesses.
+    if (!before_head.empty()) {
+      const Eigen::Isometry3d world = guessed_extrinsics(*odometry, before_head.front());
+      for (PoseRecord& record : before_head) {
+        record.vehicle_pose = world * record.camera_pose * guessed_extrinsics(*odometry, record).inverse();
         poses_.push(std::move(record));
-        continue;
-      }
-      held.push_back(std::move(record));
-      if (item->start) {
-        release_start(*odometry, *item->start, held, *world_extrinsics);
-        holding = false;
       }
     }
-    // The stream ended before the mapping was ready: the poses go out on the stamps they have.
-    for (PoseRecord& record : held) poses_.push(std::move(record));
     poses_.close();
+  }
+
+  // The run's origin, the rectified extrinsics of the first frame (the vehicle there is the world), from the
+  // first frame k whose head is known (`k`, with its extrinsics and camera pose). The frames before it came
+  // before the unit's first report. The vehicle's motion from the first frame to k gives vehicle_k =
+  // motion, so world = motion * extrinsics_k * camera_pose_k^-1: the wheels' motion, which places those
+  // frames too, or where the wheels do not reach back either (one CAN adapter starting late), the camera's
+  // displacement in the vehicle's axes at k, with no turn, which places those frames as well.
+  Eigen::Isometry3d place_origin(const Eigen::Isometry3d& extrinsics, const Eigen::Isometry3d& camera_pose,
+                                 const PoseRecord& k, std::vector<PoseRecord>& before_head) {
+    const Eigen::Isometry3d to_k = extrinsics * camera_pose.inverse();
+    if (before_head.empty()) return to_k;
+    const std::int64_t first_ns = before_head.front().t_ns;
+    const std::optional<Eigen::Isometry3d> motion = wheel_motion(first_ns, k.t_ns);
+    const auto displaced = [&](const Eigen::Isometry3d& camera) {
+      Eigen::Isometry3d vehicle = Eigen::Isometry3d::Identity();
+      vehicle.translation() = to_k.linear() * camera.translation();
+      return vehicle;
+    };
+    const Eigen::Isometry3d world = motion.value_or(displaced(camera_pose)) * to_k;
+    spdlog::warn(
+        "frames {}..{} came before the pan/tilt unit's first report: the run's origin is placed through the "
+        "head at frame {}{}",
+        before_head.front().index, before_head.back().index, k.index,
+        motion ? " and the wheels' motion since the first"
+               : " and the camera's displacement since the first");
+    for (PoseRecord& record : before_head) {
+      const auto wheels = motion ? wheel_motion(first_ns, record.t_ns) : std::nullopt;
+      record.vehicle_pose = wheels.value_or(displaced(record.camera_pose));
+      poses_.push(std::move(record));
+    }
+    before_head.clear();
+    return world;
+  }
+
+  // The vehicle at `to` seen from the vehicle at `from`, by the wheels; absent where they do not cover both.
+  std::optional<Eigen::Isometry3d> wheel_motion(std::int64_t from_ns, std::int64_t to_ns) const {
+    if (feed_ == nullptr) return std::nullopt;
+    const timesync::Lookup from = feed_->history().lookup(hal::SystemTime{from_ns});
+    const timesync::Lookup to = feed_->history().lookup(hal::SystemTime{to_ns});
+    if (from.status != timesync::LookupStatus::kPose || to.status != timesync::LookupStatus::kPose)
+      return std::nullopt;
+    return vo::vehicle_motion(odometry_input::odometry_delta(from, to, to_ns - from_ns));
+  }
+
+  // A moving head's rectified extrinsics as a frame was placed with (its head's best guess).
+  static Eigen::Isometry3d guessed_extrinsics(const vo::StereoOdometry& odometry, const PoseRecord& record) {
+    return odometry.rectified_extrinsics(record.head->vehicle_from_camera);
   }
 
   // The head at the exposure's mid-time of a frame stamped `t`.
   odometry_input::FrameHead head_at(hal::SystemTime t) const {
     return options_.head->best_guess(hal::SystemTime{t.ns + options_.mid_exposure_offset_ns});
-  }
-
-  // The left camera's rectified extrinsics for a frame stamped `t`, if the head was known there.
-  std::optional<Eigen::Isometry3d> known_head_extrinsics(const vo::StereoOdometry& odometry,
-                                                         hal::SystemTime t) const {
-    const odometry_input::FrameHead head = head_at(t);
-    if (!head.known()) return std::nullopt;
-    return odometry.rectified_extrinsics(head.vehicle_from_camera);
-  }
-
-  // The poses held until the camera clock's mapping was ready go out on their new stamps. On a moving head
-  // each one is placed again with its head at that stamp, and the run's origin (`world`, the first frame's
-  // extrinsics) turns with the first one's; the vehicle poses to come use the new origin. What the VO and
-  // the local map were given meanwhile stays as it was.
-  void release_start(const vo::StereoOdometry& odometry, const std::vector<Restamp>& stamps,
-                     std::vector<PoseRecord>& held, Eigen::Isometry3d& world) {
-    const auto stamp_of = [&](std::uint64_t index) -> std::optional<std::int64_t> {
-      const auto it =
-          std::find_if(stamps.begin(), stamps.end(), [&](const Restamp& r) { return r.index == index; });
-      if (it == stamps.end()) return std::nullopt;
-      return it->t_ns;
-    };
-    const bool moving = options_.head != nullptr;
-    const Eigen::Isometry3d old_world = world;
-    const std::optional<std::int64_t> first = stamp_of(held.front().index);
-    if (moving && first) {
-      if (auto extrinsics = known_head_extrinsics(odometry, hal::SystemTime{*first})) world = *extrinsics;
-    }
-    const Eigen::Isometry3d turn = world * old_world.inverse();
-    if (first) {
-      spdlog::info(
-          "the first {} poses waited for the camera clock's mapping to be ready: frame {} stamped again by "
-          "{:+.2f} ms, the run's origin turned by {:.3f} deg",
-          held.size(), held.front().index, static_cast<double>(*first - held.front().t_ns) * 1e-6,
-          Eigen::AngleAxisd(turn.linear()).angle() / kRadPerDeg);
-    }
-    for (PoseRecord& record : held) {
-      const std::optional<std::int64_t> t = stamp_of(record.index);
-      if (t) record.t_ns = *t;
-      std::optional<odometry_input::FrameHead> head;
-      if (moving && t) head = head_at(hal::SystemTime{*t});
-      if (head && head->known()) {
-        record.head = *head;
-        record.vehicle_pose =
-            world * record.camera_pose * odometry.rectified_extrinsics(head->vehicle_from_camera).inverse();
-      } else {
-        record.vehicle_pose = turn * record.vehicle_pose;
-      }
-    }
-    for (PoseRecord& record : held) poses_.push(std::move(record));
-    held.clear();
   }
 
   void output() {
@@ -545,8 +557,13 @@ class Run {
       if (record->report.prior_distrusted) ++summary_.distrusted;
       if (record->report.filter_overruled) ++summary_.overruled;
       if (record->clock_step) ++summary_.clock_steps;
-      ingest_to_pose_.add(record->ingest_to_pose_ns);
-      if (record->exposure_to_pose_ns) exposure_to_pose_.add(*record->exposure_to_pose_ns);
+      // The start's wait for the camera clock is no latency of the pipeline's: counted, not timed.
+      if (record->waited_for_clock) {
+        ++summary_.waited_for_clock;
+      } else {
+        ingest_to_pose_.add(record->ingest_to_pose_ns);
+        if (record->exposure_to_pose_ns) exposure_to_pose_.add(*record->exposure_to_pose_ns);
+      }
       sink_.on_pose(*record);
       first = false;
     }

@@ -6,20 +6,23 @@
 //    images cannot be read is such a placeholder too, with the pair's stamp.
 //  - time mapping: maps the left camera's device stamp onto system time (timesync::ClockMapper following the
 //    clock-step signal; SystemClockStepDetector raises it on live sources). Datasets keep their own stamps.
+//    The first frames wait here until the mapping is ready, then go on stamped again by it, so that no
+//    prior, gate or head pose rests on a stamp the mapping had from one or two arrivals.
 //  - pairing: waits a bounded time for the odometry that covers the frame (and, for cameras on a moving head,
 //    the unit's sample after its exposure's mid-time, within the same bound), and builds the motion prior
 //    between the previous frame and this one (odometry_input::PriorBuilder), or says why there is none.
 //  - moving head (RunOptions::head): each frame's extrinsics at its exposure's mid-time; the prior goes
 //    through the extrinsics of both frames, the step gets the frame's own, the vehicle pose is the first
 //    frame's extrinsics * camera pose * this frame's inverse. A frame whose head pose has no answer runs
-//    vision-only, flagged kNoHeadPose, placed with the unit's newest sample before it (the first frame's
-//    guess, if it has none, stays the world's extrinsics).
+//    vision-only, flagged kNoHeadPose, placed with the unit's newest sample before it. Frames before the
+//    unit's first report wait for the first frame with a head pose, which places the origin.
 //  - vo: vo::StereoOdometry with the odometry gate, and the pose chaining of DESIGN.md step 8 (the odometry
 //    carries the pose where vision fails or the cameras are gone). StereoOdometry::step rectifies inside,
 //    so rectification runs on this thread and is not a stage of its own.
 //  - outputs: the sink (files, console) on its own thread, so writing never holds the vo.
 // Live sources: the queues between the first four stages drop their oldest frame when full (counted per
-// queue). Finite sources: every queue blocks, nothing is lost, and the result equals a plain loop's.
+// queue), except the frames that waited for the camera clock, which all get through. Finite sources: every
+// queue blocks, nothing is lost, and the result equals a plain loop's.
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
@@ -107,6 +110,8 @@ struct PoseRecord {
   bool tracked_across_gap = false;  // the first frame after a short camera gap: tracked from the last one
   bool clock_step = false;  // the first frame processed after a system clock step re-anchored the mapper
   std::uint32_t clock_epoch = 0;
+  // The frame waited for the camera clock's mapping at the start (its latencies include that wait).
+  bool waited_for_clock = false;
   // The camera clock's mapping after this frame (live and recorded sources; absent on datasets and
   // placeholders), for /time_health.
   std::optional<drivers::dds::TimeHealth> camera_clock;
@@ -157,6 +162,8 @@ struct RunSummary {
   // step back is followed (flagged clock_step).
   std::size_t out_of_order = 0;
   std::size_t unreadable_images = 0;  // a dataset's or recording's pairs that could not be read: lost frames
+  // Frames that waited at the start for the camera clock's mapping to be ready; not in the latencies.
+  std::size_t waited_for_clock = 0;
   std::vector<QueueReport> queues;
   pipeline::LatencySummary exposure_to_pose, ingest_to_pose;
   bool stopped = false;             // a stop request (SIGINT/SIGTERM) ended the run

@@ -44,8 +44,10 @@ void VoPublication::on_pose(const PoseRecord& record) {
   const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::steady_clock::now().time_since_epoch())
                                .count();
-  receive_to_published_.add(now - record.ingest_ns);
-  pose_to_published_.add(now - record.ingest_ns - record.ingest_to_pose_ns);
+  if (!record.waited_for_clock) {
+    receive_to_published_.add(now - record.ingest_ns);
+    pose_to_published_.add(now - record.ingest_ns - record.ingest_to_pose_ns);
+  }
   next_.on_pose(record);
 }
 

@@ -21,9 +21,9 @@ ravon_add_test(ravon_vo_bench_tests SOURCES ravon_vo_bench_test.cpp ${PROJECT_SO
   LINKS ravon_fake_stereo_core ravon::aravis ravon::mocks_sim ravon::test_support ravon_trajectory_tools
   LABELS threaded slow SERIAL)
 target_include_directories(ravon_vo_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/aravis)
-add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo)
+add_dependencies(ravon_vo_bench_tests ravon-vo ravon-fake-stereo ravon-record)
 target_compile_definitions(ravon_vo_bench_tests PRIVATE RAVON_VO_BINARY="$<TARGET_FILE:ravon-vo>"
-  RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>")
+  RAVON_FAKE_STEREO="$<TARGET_FILE:ravon-fake-stereo>" RAVON_RECORD_BINARY="$<TARGET_FILE:ravon-record>")
 
 # A ravon-record recording replayed by ravon-vo --asl against the live run (issue 21, defect 4).
 ravon_add_test(ravon_vo_recording_replay_tests SOURCES ravon_vo_recording_replay_test.cpp

@@ -3,6 +3,7 @@
 // the head fixed; and the head's columns in frames.csv.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,10 +11,12 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "frame_log.hpp"
+#include "odometry_input/head_source.hpp"
 #include "pipeline/stop_signal.hpp"
 #include "pipeline_run.hpp"
 #include "pose_collector.hpp"
@@ -100,7 +103,34 @@ class LateCameraStart final : public FrameSource {
 struct LateStart {
   int skipped = 0;
   std::chrono::milliseconds delay{0};
+  // The unit's reports from this far into the drive on (its adapter starting late): the first frames come
+  // before its first report.
+  std::chrono::milliseconds unit_from{0};
 };
+
+// The unit's feed again, with its reports from `from` into the drive on.
+void start_unit_late(const rig::RigConfig& rig, odometry_input::HeadTiming timing,
+                     std::chrono::milliseconds from, Setup& setup) {
+  const std::vector<hal::HeadJointSample>& samples = setup.frames->simulated_head()->samples();
+  // The unit reports from before the drive on; the simulated DSP begins with it.
+  const std::int64_t drive_ns = setup.frames->simulated_wheels()->samples().front().stamps.host_arrival.ns;
+  const std::int64_t from_ns = drive_ns + std::chrono::nanoseconds(from).count();
+  const auto first = std::find_if(samples.begin(), samples.end(), [&](const hal::HeadJointSample& s) {
+    return s.stamps.host_arrival.ns >= from_ns;
+  });
+  const std::span<const hal::HeadJointSample> later(first, samples.end());
+  auto unit = odometry_input::sim_ptu_source(later, rig.time.ptu_clock);
+  ASSERT_TRUE(unit) << unit.error().message;
+  auto feed =
+      odometry_input::HeadFeed::start(std::move(*unit), odometry_input::head_feed_config_of(later.size()));
+  ASSERT_TRUE(feed) << feed.error().message;
+  auto head = std::make_unique<odometry_input::HeadExtrinsics>(&(*feed)->history(),
+                                                               *setup.frames->simulated_head_chain(), timing);
+  setup.options.head = head.get();
+  setup.options.head_feed = feed->get();
+  setup.head = std::move(head);
+  setup.head_feed = std::move(*feed);
+}
 
 // `ignore_head`: the control, which takes the moving cameras for fixed ones at zero angles.
 Drive drive(const rig::RigConfig& rig, odometry_input::HeadTiming timing, bool ignore_head = false,
@@ -111,6 +141,10 @@ Drive drive(const rig::RigConfig& rig, odometry_input::HeadTiming timing, bool i
   EXPECT_TRUE(setup) << setup.error().message;
   if (!setup) return d;
   if (ignore_head) setup->options.head = nullptr;
+  if (late_start && late_start->unit_from.count() > 0) {
+    start_unit_late(rig, timing, late_start->unit_from, *setup);
+    if (::testing::Test::HasFatalFailure()) return d;
+  }
   if (late_start) {
     setup->frames =
         std::make_unique<LateCameraStart>(std::move(setup->frames), late_start->skipped, late_start->delay);
@@ -174,8 +208,8 @@ TEST(RavonVoMovingHead, FollowsAPanningHeadAsCloseAsAFixedOne) {
 }
 
 // The first frame's extrinsics orient the whole run, so its stamp must not rest on the one arrival the
-// camera clock's mapping had then. Its pose waits until the mapping is ready and goes out on the stamp that
-// mapping gives; the prior from each frame to the next is built on both stamps as the mapping then stands.
+// camera clock's mapping had then. The first frames wait in the time stage until the mapping is ready and go
+// on stamped by it: the priors, the gate and the heads all see the stamps that mapping gives.
 TEST(RavonVoMovingHead, AFirstFrameThatArrivedLateIsStampedAgainOnceTheMappingIsReady) {
   const rig::RigConfig moving_rig =
       rig_of("  head: {profile: sinusoid, pan_amplitude_deg: 30, pan_frequency_hz: 0.2}\n");
@@ -198,6 +232,34 @@ TEST(RavonVoMovingHead, AFirstFrameThatArrivedLateIsStampedAgainOnceTheMappingIs
   std::printf(
       "track20 320x240, panning head: drift %.3f %% with the first frame on time, %.3f %% with it 80 ms "
       "late\n",
+      100 * on_time.drift, 100 * late.drift);
+  EXPECT_EQ(late.summary.vo_failures, 0u);
+  EXPECT_LT(late.drift, 1.5 * on_time.drift + 0.005);
+}
+
+// Frames exposed before the unit's first report have no head pose: the origin (the vehicle at the first
+// frame) is placed through the first frame that has one and the wheels' motion between the two.
+TEST(RavonVoMovingHead, FramesBeforeTheUnitsFirstReportArePlacedThroughTheNextHead) {
+  const rig::RigConfig moving_rig =
+      rig_of("  head: {profile: sinusoid, pan_amplitude_deg: 30, pan_frequency_hz: 0.2}\n");
+  const Drive on_time = drive(moving_rig, odometry_input::HeadTiming::kInterpolate, false, LateStart{5, {}});
+  // The cameras begin 500 ms into the drive, the unit's reports 650 ms into it: frames 0 and 1 before them.
+  const Drive late = drive(moving_rig, odometry_input::HeadTiming::kInterpolate, false,
+                           LateStart{5, {}, std::chrono::milliseconds(650)});
+  ASSERT_GT(on_time.records.size(), 145u);
+  ASSERT_EQ(late.records.size(), on_time.records.size()) << "every frame has its pose";
+  for (std::size_t i = 0; i < 4; ++i) {
+    ASSERT_TRUE(late.records[i].head) << i;
+    EXPECT_EQ(late.records[i].head->status == timesync::LookupStatus::kPose, i >= 2) << "frame " << i;
+  }
+  EXPECT_LT(late.records[0].vehicle_pose.translation().norm(), 1e-9) << "the world is the vehicle at frame 0";
+  // Frame 1 placed by the wheels: where the on-time run placed it, within a centimetre.
+  EXPECT_LT(
+      (late.records[1].vehicle_pose.translation() - on_time.records[1].vehicle_pose.translation()).norm(),
+      0.01);
+  std::printf(
+      "track20 320x240, panning head: drift %.3f %% with the unit on time, %.3f %% with its first "
+      "report after frame 1\n",
       100 * on_time.drift, 100 * late.drift);
   EXPECT_EQ(late.summary.vo_failures, 0u);
   EXPECT_LT(late.drift, 1.5 * on_time.drift + 0.005);

@@ -124,7 +124,9 @@ TEST(RavonVoPipeline, LiveSourceWithASlowLastStageDropsFramesAndCountsEachDrop) 
   }
   EXPECT_GT(dropped, 0u);
   EXPECT_EQ(slow.records.size() + dropped, delivered);
-  EXPECT_EQ(summary->exposure_to_pose.count, slow.records.size());
+  // The frames that waited for the camera clock's mapping at the start are counted, not timed.
+  EXPECT_GT(summary->waited_for_clock, 0u);
+  EXPECT_EQ(summary->exposure_to_pose.count + summary->waited_for_clock, slow.records.size());
   EXPECT_GT(summary->exposure_to_pose.p99_ms, 250.0) << "a slow stage shows in the latency";
 }
 

@@ -34,6 +34,24 @@ TEST(Image, AllocateGivesTightStrideAndWritablePixels) {
   EXPECT_FALSE(mono16.empty());
 }
 
+TEST(Image, CopyOfLetsThePoolBufferGoAndKeepsThePixels) {
+  std::vector<std::uint8_t> pool_buffer(8 * 3, 0);  // a padded stride of 8 for 5 pixels
+  for (std::size_t i = 0; i < pool_buffer.size(); ++i) pool_buffer[i] = static_cast<std::uint8_t>(i);
+  int returned = 0;
+  Image copy;
+  {
+    auto owner = std::shared_ptr<const void>(pool_buffer.data(), [&](const void*) { ++returned; });
+    const Image lent = Image::wrap(pool_buffer.data(), 5, 3, 8, PixelFormat::kMono8, std::move(owner));
+    copy = Image::copy_of(lent);
+  }
+  EXPECT_EQ(returned, 1) << "the copy holds no reference to the pool's buffer";
+  EXPECT_EQ(copy.stride(), 5u);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 5; ++x) EXPECT_EQ(copy.row(y)[x], pool_buffer[static_cast<std::size_t>(y * 8 + x)]);
+  }
+  EXPECT_TRUE(Image::copy_of(Image()).empty());
+}
+
 TEST(Image, DefaultIsEmptyAndWrappedImageIsReadOnly) {
   EXPECT_TRUE(Image().empty());
   std::vector<std::uint8_t> bytes(4);

@@ -77,16 +77,45 @@ TEST(BoundedQueue, CloseWakesABlockedProducer) {
   EXPECT_FALSE(pushed);
 }
 
+TEST(BoundedQueue, ItemsKeptWaitForRoomInsteadOfBeingDropped) {
+  // Negative items are kept: a held-back burst. The positive ones after it may be dropped, but not the
+  // burst's for them.
+  BoundedQueue<int> queue("q", 2, Overflow::kDropOldest);
+  const auto kept = [](const int& x) { return x < 0; };
+  std::thread producer([&] {
+    for (int i = -6; i < 0; ++i) EXPECT_TRUE(queue.push(i, kept));
+    for (int i = 1; i <= 2; ++i) EXPECT_TRUE(queue.push(i, kept));
+    queue.close();
+  });
+  std::vector<int> out;
+  while (auto item = queue.pop()) {
+    out.push_back(*item);
+    std::this_thread::sleep_for(5ms);
+  }
+  producer.join();
+  EXPECT_EQ(out, (std::vector<int>{-6, -5, -4, -3, -2, -1, 1, 2})) << "the burst and what follows it, whole";
+  EXPECT_EQ(queue.statistics().dropped, 0u);
+  EXPECT_LE(queue.statistics().high_water, 2u);
+
+  BoundedQueue<int> full("full", 2, Overflow::kDropOldest);
+  full.push(1, kept);
+  full.push(2, kept);
+  full.push(3, kept);
+  EXPECT_EQ(full.statistics().dropped, 1u) << "items not kept are dropped as the policy says";
+  EXPECT_EQ(full.pop(), 2);
+}
+
 TEST(Stage, EndOfStreamTravelsThroughAChainOfStages) {
   BoundedQueue<int> a("a", 4, Overflow::kBlock), b("b", 4, Overflow::kBlock), c("c", 4, Overflow::kBlock);
   Stage doubler("double", [&](const std::stop_token&) {
-    run_transform(a, b, [](int& x) -> std::optional<int> { return 2 * x; });
+    while (auto x = a.pop()) b.push(2 * *x);
+    b.close();
   });
   Stage odd_only("odd", [&](const std::stop_token&) {
-    run_transform(b, c, [](int& x) -> std::optional<int> {
-      if (x % 4 == 0) return std::nullopt;
-      return x;
-    });
+    while (auto x = b.pop()) {
+      if (*x % 4 != 0) c.push(*x);
+    }
+    c.close();
   });
   for (int i = 0; i < 10; ++i) a.push(i);
   a.close();

@@ -22,6 +22,9 @@ class Image {
                     std::shared_ptr<const void> owner);
   // Allocates a new zeroed image with a tight stride.
   static Image allocate(int width, int height, PixelFormat format);
+  // The pixels copied into a new image of their own (tight stride): for an image kept longer than its
+  // owner (a driver's buffer pool) can spare the buffer.
+  static Image copy_of(const Image& image);
 
   bool empty() const { return data_ == nullptr || width_ <= 0 || height_ <= 0; }
   int width() const { return width_; }

@@ -47,10 +47,19 @@ class BoundedQueue {
 
   // False once the queue is closed (the item is not taken); a dropped item still counts as pushed.
   bool push(T item) {
+    return push(std::move(item), [](const T&) { return false; });
+  }
+  // As push(), but where the policy would drop an item that `keep(item)` holds on to (the oldest waiting, or
+  // this one), it waits for room instead: for items held back on purpose, which must all get through.
+  template <typename Keep>
+  bool push(T item, Keep&& keep) {
     std::unique_lock lock(mutex_);
-    if (policy_ == Overflow::kBlock) {
-      not_full_.wait(lock, [&] { return closed_ || items_.size() < capacity_; });
-    }
+    const auto wait_for_room = [&] {
+      if (policy_ == Overflow::kBlock) return true;
+      if (items_.size() < capacity_) return false;
+      return policy_ == Overflow::kDropOldest ? keep(items_.front()) : keep(item);
+    };
+    if (wait_for_room()) not_full_.wait(lock, [&] { return closed_ || items_.size() < capacity_; });
     if (closed_) return false;
     ++statistics_.pushed;
     if (items_.size() >= capacity_) {

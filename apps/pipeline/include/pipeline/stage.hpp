@@ -34,15 +34,4 @@ class Stage {
   std::jthread thread_;
 };
 
-// The usual stage body: in-order transform of each input into at most one output.
-// `transform(In&) -> std::optional<Out>`; an empty result sends nothing on.
-template <typename In, typename Out, typename Transform>
-void run_transform(BoundedQueue<In>& in, BoundedQueue<Out>& out, Transform&& transform) {
-  while (auto item = in.pop()) {
-    auto result = transform(*item);
-    if (result) out.push(std::move(*result));
-  }
-  out.close();
-}
-
 }  // namespace ravon::pipeline
