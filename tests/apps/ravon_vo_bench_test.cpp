@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,6 +17,7 @@
 
 #include "fake_rig.hpp"
 #include "mocks/sim/world.hpp"
+#include "test_support/logged_child.hpp"
 #include "trajectory_metrics.hpp"
 
 namespace ravon::apps {
@@ -100,13 +100,18 @@ void start_bench(const FakeRigAddresses& rig, mocks::sim::HeadProfile profile, B
   ASSERT_TRUE(bench.server.running()) << bench.server.output();
 }
 
-// Runs `command` with its output into `log`; its exit status.
-int run_logged(const std::string& command, const std::filesystem::path& log, std::string& text) {
-  const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
-  std::ifstream log_file(log);
-  std::stringstream log_text;
-  log_text << log_file.rdbuf();
-  text = log_text.str();
+std::string text_of(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs `arguments` with the output into `log`, which `text` then holds; the exit status.
+int run_logged(const std::vector<std::string>& arguments, const std::filesystem::path& log,
+               std::string& text) {
+  const int status = test_support::run_logged(arguments, log);
+  text = text_of(log);
   return status;
 }
 
@@ -237,8 +242,8 @@ void run_bench(const FakeRigAddresses& rig, mocks::sim::HeadProfile profile) {
   if (::testing::Test::IsSkipped()) return;
   std::string log;
   const int status =
-      run_logged(std::string(RAVON_VO_BINARY) + " --config " + (bench.dir / "bench.yaml").string() +
-                     " --max-frames 150 --no-display --output " + (bench.dir / "out").string(),
+      run_logged({RAVON_VO_BINARY, "--config", (bench.dir / "bench.yaml").string(), "--max-frames", "150",
+                  "--no-display", "--output", (bench.dir / "out").string()},
                  bench.dir / "vo.log", log);
   bench.server.stop();
   ASSERT_EQ(status, 0) << log;
@@ -269,16 +274,15 @@ TEST(RavonVoBench, ARecordingOfThePanningHeadReplaysWithTheHeadsPose) {
   if (::testing::Test::IsSkipped()) return;
   const std::filesystem::path recording = bench.dir / "recording";
   std::string log;
-  const int recorded =
-      run_logged(std::string(RAVON_RECORD_BINARY) + " --config " + (bench.dir / "bench.yaml").string() +
-                     " --max-pairs 90 -o " + recording.string(),
-                 bench.dir / "record.log", log);
+  const int recorded = run_logged({RAVON_RECORD_BINARY, "--config", (bench.dir / "bench.yaml").string(),
+                                   "--max-pairs", "90", "-o", recording.string()},
+                                  bench.dir / "record.log", log);
   bench.server.stop();
   ASSERT_EQ(recorded, 0) << log;
 
   const auto replay = [&](const std::string& name, std::string& text) {
-    return run_logged(std::string(RAVON_VO_BINARY) + " --asl " + recording.string() +
-                          " --no-display --no-publish --output " + (bench.dir / name).string(),
+    return run_logged({RAVON_VO_BINARY, "--asl", recording.string(), "--no-display", "--no-publish",
+                       "--output", (bench.dir / name).string()},
                       bench.dir / (name + ".log"), text);
   };
   ASSERT_EQ(replay("replay", log), 0) << log;
@@ -302,13 +306,7 @@ TEST(RavonVoBench, ARecordingOfThePanningHeadReplaysWithTheHeadsPose) {
   ASSERT_GE(with_head, 0) << log;
 
   // The control: the recording's rig with the unit's chain replaced by the fixed cameras' extrinsics.
-  std::string rig_text;
-  {
-    std::ifstream in(recording / "rig.yaml");
-    std::stringstream text;
-    text << in.rdbuf();
-    rig_text = text.str();
-  }
+  std::string rig_text = text_of(recording / "rig.yaml");
   const std::size_t head = rig_text.find(kPanTiltHead);
   ASSERT_NE(head, std::string::npos) << "the recording's rig.yaml is not the bench's: " << rig_text;
   rig_text.replace(head, std::string(kPanTiltHead).size(), kFixedCameras);

@@ -207,6 +207,16 @@ TEST(RavonVoMovingHead, FollowsAPanningHeadAsCloseAsAFixedOne) {
   EXPECT_GT(ignored.drift, 3 * moving.drift) << "the control: the head's motion taken for the vehicle's";
 }
 
+// A drive with a late start against the same drive on time: no failed step, drift within the bar
+// (1.5 times) and a little.
+void expect_drifts_as_on_time(const Drive& on_time, const Drive& late, const char* on_time_is,
+                              const char* late_is) {
+  std::printf("track20 320x240, panning head: drift %.3f %% with %s, %.3f %% with %s\n", 100 * on_time.drift,
+              on_time_is, 100 * late.drift, late_is);
+  EXPECT_EQ(late.summary.vo_failures, 0u);
+  EXPECT_LT(late.drift, 1.5 * on_time.drift + 0.005);
+}
+
 // The first frame's extrinsics orient the whole run, so its stamp must not rest on the one arrival the
 // camera clock's mapping had then. The first frames wait in the time stage until the mapping is ready and go
 // on stamped by it: the priors, the gate and the heads all see the stamps that mapping gives.
@@ -229,12 +239,7 @@ TEST(RavonVoMovingHead, AFirstFrameThatArrivedLateIsStampedAgainOnceTheMappingIs
   for (std::size_t i = 1; i < late.records.size(); ++i) {
     ASSERT_GT(late.records[i].t_ns, late.records[i - 1].t_ns) << "frame " << i;
   }
-  std::printf(
-      "track20 320x240, panning head: drift %.3f %% with the first frame on time, %.3f %% with it 80 ms "
-      "late\n",
-      100 * on_time.drift, 100 * late.drift);
-  EXPECT_EQ(late.summary.vo_failures, 0u);
-  EXPECT_LT(late.drift, 1.5 * on_time.drift + 0.005);
+  expect_drifts_as_on_time(on_time, late, "the first frame on time", "it 80 ms late");
 }
 
 // Frames exposed before the unit's first report have no head pose: the origin (the vehicle at the first
@@ -257,12 +262,7 @@ TEST(RavonVoMovingHead, FramesBeforeTheUnitsFirstReportArePlacedThroughTheNextHe
   EXPECT_LT(
       (late.records[1].vehicle_pose.translation() - on_time.records[1].vehicle_pose.translation()).norm(),
       0.01);
-  std::printf(
-      "track20 320x240, panning head: drift %.3f %% with the unit on time, %.3f %% with its first "
-      "report after frame 1\n",
-      100 * on_time.drift, 100 * late.drift);
-  EXPECT_EQ(late.summary.vo_failures, 0u);
-  EXPECT_LT(late.drift, 1.5 * on_time.drift + 0.005);
+  expect_drifts_as_on_time(on_time, late, "the unit on time", "its first report after frame 1");
 }
 
 TEST(RavonVoMovingHead, FramesCsvGivesTheHeadsStatusAndAngles) {

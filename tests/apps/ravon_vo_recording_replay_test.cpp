@@ -33,6 +33,22 @@ std::string first_line(const std::string& text) {
   return text.substr(0, text.find('\n'));
 }
 
+// ravon-record and ravon-vo, 25 pairs each, on out/rig.yaml: the recording at `recording`, the live run in
+// out/live.
+void record_and_run_live(const fs::path& out, const fs::path& recording) {
+  ASSERT_EQ(ravon::test_support::run_logged({RAVON_RECORD_BINARY, "--config", (out / "rig.yaml").string(),
+                                             "--max-pairs", "25", "-o", recording.string()},
+                                            out / "record.log"),
+            0)
+      << text_of(out / "record.log");
+  ASSERT_EQ(ravon::test_support::run_logged(
+                {RAVON_VO_BINARY, "--config", (out / "rig.yaml").string(), "--max-frames", "25",
+                 "--no-display", "--no-publish", "--output", (out / "live").string()},
+                out / "live.log"),
+            0)
+      << text_of(out / "live.log");
+}
+
 // ravon-vo --asl on `recording` into out/replay: every frame after the first had the recorded odometry,
 // and the poses, stamps and wheel trajectory are those of the live run in out/live.
 void expect_replay_as_live(const fs::path& recording, const fs::path& out) {
@@ -62,17 +78,7 @@ TEST(RavonVoRecordingReplay, ARecordingReplaysWithItsOdometryExtrinsicsAndAxesAs
                                "    pitch_deg: 4\n    yaw_deg: 2\n";
   { std::ofstream(out / "rig.yaml") << rig_text; }
   const fs::path recording = out / "recording";
-  ASSERT_EQ(ravon::test_support::run_logged({RAVON_RECORD_BINARY, "--config", (out / "rig.yaml").string(),
-                                             "--max-pairs", "25", "-o", recording.string()},
-                                            out / "record.log"),
-            0)
-      << text_of(out / "record.log");
-  ASSERT_EQ(ravon::test_support::run_logged(
-                {RAVON_VO_BINARY, "--config", (out / "rig.yaml").string(), "--max-frames", "25",
-                 "--no-display", "--no-publish", "--output", (out / "live").string()},
-                out / "live.log"),
-            0)
-      << text_of(out / "live.log");
+  ASSERT_NO_FATAL_FAILURE(record_and_run_live(out, recording));
   ASSERT_NO_FATAL_FAILURE(expect_replay_as_live(recording, out));
   const std::string replay_tum = text_of(out / "replay" / "trajectory.tum");
   EXPECT_EQ(text_of(out / "replay" / "trajectory_vehicle.kitti"),
@@ -134,17 +140,7 @@ TEST(RavonVoRecordingReplay, ARecordingOfAPanningHeadReplaysWithTheUnitsReportsA
   rig_text.replace(head, commented.size(), "  head: {profile: sinusoid");
   { std::ofstream(out / "rig.yaml") << rig_text; }
   const fs::path recording = out / "recording";
-  ASSERT_EQ(ravon::test_support::run_logged({RAVON_RECORD_BINARY, "--config", (out / "rig.yaml").string(),
-                                             "--max-pairs", "25", "-o", recording.string()},
-                                            out / "record.log"),
-            0)
-      << text_of(out / "record.log");
-  ASSERT_EQ(ravon::test_support::run_logged(
-                {RAVON_VO_BINARY, "--config", (out / "rig.yaml").string(), "--max-frames", "25",
-                 "--no-display", "--no-publish", "--output", (out / "live").string()},
-                out / "live.log"),
-            0)
-      << text_of(out / "live.log");
+  ASSERT_NO_FATAL_FAILURE(record_and_run_live(out, recording));
   EXPECT_NE(text_of(out / "live.log").find("overruled by the filter 0,"), std::string::npos)
       << "the live run follows the head: " << text_of(out / "live.log");
   ASSERT_NO_FATAL_FAILURE(expect_replay_as_live(recording, out));

@@ -14,6 +14,7 @@ namespace ravon::test_support {
 // Starts arguments[0] (a path) with the rest as its arguments; the child exits 126 if the log cannot be
 // opened and 127 if the program cannot be executed.
 inline pid_t spawn_logged(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
+  std::fflush(nullptr);  // else the child's copy of what this process has buffered is written twice
   const pid_t child = fork();
   if (child == 0) {
     std::vector<char*> argv;
